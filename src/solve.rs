@@ -61,7 +61,8 @@ pub fn root(mut f: impl FnMut(f64) -> f64, mut a: f64, mut b: f64, tol: f64) -> 
 
 /// A root of `f` in [a, b] with f(a) ≤ 0 ≤ f(b), by Newton's method from
 /// `x0` with `f` returning (value, derivative); a step that leaves the
-/// shrinking bracket, or a bad derivative, bisects instead. Stops when a
+/// shrinking bracket, or a bad derivative (an infinite one stands for a
+/// vertical tangent), bisects instead. Stops when a
 /// step is below `tol` relative to max(|x|, 1e-300).
 pub fn newton(f: impl Fn(f64) -> (f64, f64), mut a: f64, mut b: f64, x0: f64, tol: f64) -> f64 {
     let mut x = x0.clamp(a, b);
@@ -76,6 +77,16 @@ pub fn newton(f: impl Fn(f64) -> (f64, f64), mut a: f64, mut b: f64, x0: f64, to
             b = x;
         }
         let mut next = x - fx / dfx;
+        // A Newton step below the tolerance, on a finite derivative, has
+        // converged, even where round-off puts it on the bracket's end
+        // (bisecting from there would only spend evaluations).
+        if dfx.is_finite()
+            && (next - x).abs() <= tol * next.abs().max(1e-300)
+            && next >= a
+            && next <= b
+        {
+            return next;
+        }
         if !(next > a && next < b) {
             next = 0.5 * (a + b);
         }
@@ -130,7 +141,7 @@ pub fn minimise_on_grid(grid: &[f64], f: impl Fn(f64) -> f64, tol: f64) -> Optio
 pub fn minimise_on_values(
     grid: &[f64],
     values: &[f64],
-    f: impl Fn(f64) -> f64,
+    mut f: impl FnMut(f64) -> f64,
     tol: f64,
 ) -> Option<f64> {
     let (k, best) = values
@@ -142,7 +153,7 @@ pub fn minimise_on_values(
     }
     let lo = grid[k.saturating_sub(1)];
     let hi = grid[(k + 1).min(grid.len() - 1)];
-    let x = minimise(&f, lo, hi, tol);
+    let x = minimise(&mut f, lo, hi, tol);
     Some(if f(x).is_finite() { x } else { grid[k] })
 }
 

@@ -4,8 +4,9 @@ use super::{Flight, Mode};
 use crate::solve;
 use crate::wingbeat;
 
-/// A scalar function returning its value and derivative.
-type ValueAndSlope<'a> = dyn Fn(f64) -> (f64, f64) + 'a;
+/// need(x) = c_T·(Φω)² at x = sin γ in tethered flight [ρSv²], its
+/// x-derivative, the mean α0 [rad] and its x-derivative.
+type Need = (f64, f64, f64, f64);
 
 /// Flight-path angles searched for the climb rate [rad].
 const GAMMA_MAX: f64 = 1.4;
@@ -25,8 +26,25 @@ impl Flight {
     /// Largest sustained climb at speed v: rate [m/s], angle [rad], and which
     /// limit binds. None if even gliding stalls the wing at this speed.
     pub fn climb(&self, v: f64) -> Option<Climb> {
+        self.climb_from(v, &mut ClimbStart::default())
+    }
+
+    /// The climbs at each of `speeds` [m/s], each solve started from the
+    /// roots of the one before (neighbours on a grid are close, so Newton's
+    /// method needs two or three steps instead of six to ten). The roots
+    /// are the same as [`Flight::climb`]'s to the solver tolerance.
+    pub fn climbs(&self, speeds: &[f64]) -> Vec<Option<Climb>> {
+        let mut start = ClimbStart::default();
+        speeds
+            .iter()
+            .map(|&v| self.climb_from(v, &mut start))
+            .collect()
+    }
+
+    /// [`Flight::climb`] started from `start`, which it updates.
+    pub(super) fn climb_from(&self, v: f64, start: &mut ClimbStart) -> Option<Climb> {
         match self.mode {
-            Mode::Tethered => self.climb_tethered(v),
+            Mode::Tethered => self.climb_tethered(v, start),
             Mode::Free => self.climb_general(v),
         }
     }
@@ -35,7 +53,7 @@ impl Flight {
     /// function of x = sin γ in closed form: c_T·(Φω)² = (D + W x)/(2ρSv²)
     /// − T_glide(α0(cos γ)). Each limit is solved on its own by Newton's
     /// method with its exact derivative; the first to bind wins.
-    fn climb_tethered(&self, v: f64) -> Option<Climb> {
+    fn climb_tethered(&self, v: f64, start: &mut ClimbStart) -> Option<Climb> {
         let ct = self.tethered.thrust;
         if ct <= 0.0 {
             return None;
@@ -47,37 +65,43 @@ impl Flight {
             self.lift_drag_factor(v),
         );
         let a1 = self.stroke.mean_twist_gradient;
-        let (d00, d01, _) = self.tethered.induced;
+        let (d00, d01, d11) = self.tethered.induced;
         let sl = self.tethered.section_lift;
         let k = (1.0 - self.stroke.twist_ratio).abs();
         let cmax = self.bird.max_lift_coefficient;
-        // need(x) = c_T·(Φω)², its x-derivative, α0 and its x-derivative.
+        // need(x) = c_T·(Φω)², its x-derivative, α0 and its x-derivative,
+        // with what does not depend on x taken out: the lift is W·cos γ,
+        // so α0 = (W/q2)/L_α0·√(1−x²) − (L_α1/L_α0)·ᾱ1, and the glide
+        // thrust is −(d00·α0² + 2d01·α0ᾱ1 + d11·ᾱ1²).
+        let wq = w / q2;
+        let (l0, l1) = self.lift_per_alpha;
+        let (a0_per_c, a0_offset) = (wq / l0, l1 * a1 / l0);
+        let (drag0_q, kp_q) = (drag0 / q2, kp * w * w / q2);
+        let (d0a1, d11a1) = (2.0 * d01 * a1, d11 * a1 * a1);
         let need = |x: f64| {
             let c = (1.0 - x * x).max(1e-300).sqrt();
-            let a0 = self.mean_alpha0(w * c / q2);
-            let da0 = -w / (q2 * self.lift_per_alpha.0) * x / c;
+            let a0 = a0_per_c * c - a0_offset;
+            let da0 = -a0_per_c * x / c;
             // Drag with the lift-dependent profile term: D0 + k·(W cos γ)².
-            let drag = drag0 + kp * w * w * (1.0 - x * x);
-            let value = (drag + w * x) / q2 - self.glide_thrust(a0);
-            let slope = (w - 2.0 * kp * w * w * x) / q2 + 2.0 * (d00 * a0 + d01 * a1) * da0;
+            let value = drag0_q + kp_q * (1.0 - x * x) + wq * x + a0 * (d00 * a0 + d0a1) + d11a1;
+            let slope = wq - 2.0 * kp_q * x + (2.0 * d00 * a0 + d0a1) * da0;
             (value, slope, a0, da0)
         };
+        // Each limit is a function of need(x): zero where it binds. The
+        // values at the ends of the bracket are shared by all four.
         // Power: P = 2c_P·ρSv³·(Φω)² = P_a.
         let need_power = ct * self.bird.power_available_w
             / (2.0 * self.tethered.power * self.density * self.one_wing * v.powi(3));
-        let power = |x: f64| {
-            let n = need(x);
-            (n.0 - need_power, n.1)
-        };
+        let power = |n: Need| (n.0 - need_power, n.1);
         // Stall at the root or the tip: |C0α0 + C1ᾱ1| + C1·k·Φω = c_l,max.
         let stall = |c1: f64| {
-            move |x: f64| {
-                let (n, dn, a0, da0) = need(x);
+            move |(n, dn, a0, da0): Need| {
                 let rate = (n / ct).max(0.0).sqrt();
+                // Φω grows as √(need) from the glide: a vertical tangent there.
                 let drate = if rate > 0.0 {
                     dn / (2.0 * ct * rate)
                 } else {
-                    1e300
+                    f64::INFINITY
                 };
                 let (cl, slope) = sl.at_with_slope(c1, (a0, da0), a1, (k * rate, k * drate));
                 (cl - cmax, slope)
@@ -95,41 +119,43 @@ impl Flight {
                 },
                 x_lo,
                 x_hi,
-                0.0,
+                start.glide.predict(v).unwrap_or(0.0),
                 ANGLE_TOL,
             )
         };
+        start.glide.push(v, x_glide);
         // Flap amplitude: Φ = (Φω)/ω ≤ π.
         let omega = self.omega(v);
         let need_amplitude = ct * (wingbeat::FLAP_AMPLITUDE_MAX * omega).powi(2);
-        let amplitude = |x: f64| {
-            let n = need(x);
-            (n.0 - need_amplitude, n.1)
-        };
-        let limits: [(Limit, &ValueAndSlope); 4] = [
-            (Limit::Power, &power),
-            (Limit::Stall, &stall(sl.per_alpha1_root)),
-            (Limit::Stall, &stall(sl.per_alpha1_tip)),
-            (Limit::Amplitude, &amplitude),
-        ];
+        let amplitude = |n: Need| (n.0 - need_amplitude, n.1);
+        let (n_glide, n_hi) = (need(x_glide), need(x_hi));
         let mut best = (x_hi, Limit::Angle);
-        for (limit, f) in limits {
-            let at_glide = f(x_glide).0;
+        // One limit: None if it already binds at the glide (no climb at
+        // all), else its root into `best` where it binds first.
+        let mut solve_limit = |limit: Limit, g: &dyn Fn(Need) -> (f64, f64), track: &mut Track| {
+            let at_glide = g(n_glide).0;
             if limit != Limit::Power && at_glide > 0.0 {
                 return None;
             }
-            if f(x_hi).0 <= 0.0 {
-                continue;
+            if g(n_hi).0 > 0.0 {
+                let x = if at_glide >= 0.0 {
+                    x_glide
+                } else {
+                    let x0 = track.predict(v).unwrap_or(x_glide.max(0.0));
+                    solve::newton(|x| g(need(x)), x_glide, x_hi, x0, ANGLE_TOL)
+                };
+                track.push(v, x);
+                if x < best.0 {
+                    best = (x, limit);
+                }
             }
-            let x = if at_glide >= 0.0 {
-                x_glide
-            } else {
-                solve::newton(f, x_glide, x_hi, x_glide.max(0.0), ANGLE_TOL)
-            };
-            if x < best.0 {
-                best = (x, limit);
-            }
-        }
+            Some(())
+        };
+        let [t_power, t_root, t_tip, t_amplitude] = &mut start.limits;
+        solve_limit(Limit::Power, &power, t_power)?;
+        solve_limit(Limit::Stall, &stall(sl.per_alpha1_root), t_root)?;
+        solve_limit(Limit::Stall, &stall(sl.per_alpha1_tip), t_tip)?;
+        solve_limit(Limit::Amplitude, &amplitude, t_amplitude)?;
         let angle = best.0.asin();
         Some(Climb {
             rate: v * best.0,
@@ -189,6 +215,41 @@ impl Flight {
     }
 }
 
+/// Where the Newton solves of a climb start: from the roots of the last
+/// climbs (for the glide and for each limit), or from the defaults when
+/// there are none.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct ClimbStart {
+    glide: Track,
+    limits: [Track; 4],
+}
+
+/// The last two (speed [m/s], root) of one solve along a grid.
+#[derive(Debug, Clone, Copy, Default)]
+struct Track {
+    last: Option<(f64, f64)>,
+    before: Option<(f64, f64)>,
+}
+
+impl Track {
+    fn push(&mut self, v: f64, x: f64) {
+        self.before = self.last;
+        self.last = Some((v, x));
+    }
+
+    /// The root at v, extrapolated on a line through the last two (so that
+    /// on a fine grid the first Newton step is already small).
+    fn predict(&self, v: f64) -> Option<f64> {
+        match (self.last, self.before) {
+            (Some((v1, x1)), Some((v0, x0))) if v1 != v0 => {
+                Some(x1 + (x1 - x0) * (v - v1) / (v1 - v0))
+            }
+            (Some((_, x1)), _) => Some(x1),
+            _ => None,
+        }
+    }
+}
+
 /// What limits a speed or a climb.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Limit {
@@ -243,7 +304,7 @@ mod tests {
             let f = Flight::new(pigeon(), s, 1.225, Mode::Tethered).unwrap();
             for k in 0..120 {
                 let v = 3.0 + 0.2 * k as f64;
-                let (fast, slow) = (f.climb_tethered(v), f.climb_general(v));
+                let (fast, slow) = (f.climb(v), f.climb_general(v));
                 assert_eq!(fast.is_some(), slow.is_some(), "κ={kappa} v={v}");
                 if let (Some(a), Some(b)) = (fast, slow) {
                     assert!(
@@ -255,6 +316,33 @@ mod tests {
                     assert_eq!(a.limited_by, b.limited_by, "κ={kappa} v={v}");
                 }
             }
+        }
+    }
+
+    #[test]
+    fn warm_started_climbs_match_cold_ones() {
+        // Along a grid each solve starts from the last one's roots; both
+        // converge on the same roots, to the solver's 1e-11 in the angle
+        // (so 1e-10 m/s in the rate is generous), with the same limit,
+        // also across a speed where the binding limit changes.
+        for mode in [Mode::Tethered, Mode::Free] {
+            let f = Flight::new(pigeon(), stroke(0.5), 1.225, mode).unwrap();
+            let speeds: Vec<f64> = (0..300).map(|k| 2.0 + 0.08 * k as f64).collect();
+            let warm = f.climbs(&speeds);
+            let mut limits = std::collections::BTreeSet::new();
+            for (&v, w) in speeds.iter().zip(&warm) {
+                let cold = f.climb(v);
+                assert_eq!(w.is_some(), cold.is_some(), "{mode:?} v={v}");
+                if let (Some(a), Some(b)) = (w, cold) {
+                    assert!(
+                        (a.rate - b.rate).abs() < 1e-10,
+                        "{mode:?} v={v}: {a:?} {b:?}"
+                    );
+                    assert_eq!(a.limited_by, b.limited_by, "{mode:?} v={v}: {a:?} {b:?}");
+                    limits.insert(a.limited_by.name());
+                }
+            }
+            assert!(limits.len() >= 2, "{mode:?}: only {limits:?} on the grid");
         }
     }
 }

@@ -1,6 +1,7 @@
 //! The flight envelope: speed limits, minimum-power, maximum-range and
 //! best-climb speeds, each solved rather than read off a grid.
 
+use super::climb::ClimbStart;
 use super::{Flight, Limit};
 use crate::solve;
 
@@ -81,15 +82,26 @@ impl Flight {
                 .ok()
                 .map_or(f64::INFINITY, |t| t.power_required)
         };
-        let min_power_speed = minimise_on_grid(&speeds, power);
-        let max_range_speed = minimise_on_grid(&speeds, |v| power(v) / v);
-        let neg_climb = |v: f64| self.climb(v).map_or(f64::INFINITY, |c| -c.rate);
-        let best_climb = minimise_on_grid(&speeds, neg_climb).and_then(|v| {
-            self.climb(v).map(|c| BestClimb {
-                rate: c.rate,
-                speed: v,
-            })
-        });
+        let powers: Vec<f64> = speeds.iter().map(|&v| power(v)).collect();
+        let ranges: Vec<f64> = speeds.iter().zip(&powers).map(|(v, p)| p / v).collect();
+        let min_power_speed = solve::minimise_on_values(&speeds, &powers, power, SPEED_TOL);
+        let max_range_speed =
+            solve::minimise_on_values(&speeds, &ranges, |v| power(v) / v, SPEED_TOL);
+        // The climbs along the scan and the golden section, each started
+        // from the roots of the one before.
+        let mut start = ClimbStart::default();
+        let mut neg_climb = |v: f64| {
+            self.climb_from(v, &mut start)
+                .map_or(f64::INFINITY, |c| -c.rate)
+        };
+        let scan: Vec<f64> = speeds.iter().map(|&v| neg_climb(v)).collect();
+        let best_climb = solve::minimise_on_values(&speeds, &scan, &mut neg_climb, SPEED_TOL)
+            .and_then(|v| {
+                self.climb(v).map(|c| BestClimb {
+                    rate: c.rate,
+                    speed: v,
+                })
+            });
         let (mut min_speed, mut max_speed) = (None, None);
         if let Some(BestClimb {
             rate,
