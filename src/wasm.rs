@@ -12,6 +12,7 @@ use wasm_bindgen::prelude::*;
 
 use fail::Fail;
 
+mod arrays;
 mod beat;
 mod bird;
 mod compare;

@@ -7,6 +7,7 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
+use super::arrays::{self, JsArray};
 use super::bird::{flight_model, AirInput, BirdInput, ModeInput, StrokeInput};
 use super::{from_js, js_err, to_js, whole_number};
 use crate::error::check;
@@ -222,19 +223,19 @@ struct FlyableSpeeds {
     max_chemical_range_speed: Option<FlyableOutput>,
 }
 
-#[derive(Debug, Serialize)]
+#[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
 struct PerformanceOutput {
-    speed: Vec<f64>,
-    power_required: Vec<Option<f64>>,
-    flap_amplitude: Vec<Option<f64>>,
-    root_angle: Vec<Option<f64>>,
-    max_section_lift: Vec<Option<f64>>,
-    climb_rate: Vec<Option<f64>>,
-    efficiency: Vec<Option<f64>>,
-    chemical_power: Vec<Option<f64>>,
-    cost_of_transport: Vec<Option<f64>>,
-    flyable_at: Vec<bool>,
+    speed: JsArray,
+    power_required: JsArray,
+    flap_amplitude: JsArray,
+    root_angle: JsArray,
+    max_section_lift: JsArray,
+    climb_rate: JsArray,
+    efficiency: JsArray,
+    chemical_power: JsArray,
+    cost_of_transport: JsArray,
+    flyable_at: JsArray,
     power_available: f64,
     max_lift_coefficient: f64,
     min_speed: Option<LimitedSpeedOutput>,
@@ -251,6 +252,59 @@ struct PerformanceOutput {
     density_kg_m3: f64,
     weight: f64,
     warnings: Vec<String>,
+}
+
+/// The curves over the speed grid, before they become JS arrays.
+struct Curves {
+    power_required: Vec<Option<f64>>,
+    flap_amplitude: Vec<Option<f64>>,
+    root_angle: Vec<Option<f64>>,
+    max_section_lift: Vec<Option<f64>>,
+    climb_rate: Vec<Option<f64>>,
+    efficiency: Vec<Option<f64>>,
+    chemical_power: Vec<Option<f64>>,
+    cost_of_transport: Vec<Option<f64>>,
+    flyable_at: Vec<bool>,
+}
+
+impl Curves {
+    /// Level trims and climbs of `f` at each speed, with the warnings of
+    /// each trim collected by speed range.
+    fn new(f: &Flight, speeds: &[f64], ranges: &mut WarningRanges) -> Curves {
+        let n = speeds.len();
+        let mut c = Curves {
+            power_required: Vec::with_capacity(n),
+            flap_amplitude: Vec::with_capacity(n),
+            root_angle: Vec::with_capacity(n),
+            max_section_lift: Vec::with_capacity(n),
+            climb_rate: Vec::with_capacity(n),
+            efficiency: Vec::with_capacity(n),
+            chemical_power: Vec::with_capacity(n),
+            cost_of_transport: Vec::with_capacity(n),
+            flyable_at: Vec::with_capacity(n),
+        };
+        let (pa, cmax) = (f.bird().power_available_w, f.bird().max_lift_coefficient);
+        let climbs = f.climbs(speeds);
+        for (&v, climb) in speeds.iter().zip(&climbs) {
+            let t = f.trim(v, 0.0).ok();
+            let chem = t.map(|t| f.chemical_power(t.power_required));
+            c.power_required.push(t.map(|t| t.power_required));
+            c.flap_amplitude.push(t.map(|t| t.flap_amplitude));
+            c.root_angle.push(t.map(|t| t.root_angle));
+            c.max_section_lift.push(t.map(|t| t.max_section_lift));
+            c.efficiency.push(t.and_then(|t| t.efficiency));
+            c.chemical_power.push(chem);
+            c.cost_of_transport
+                .push(chem.map(|c| f.cost_of_transport(v, c)));
+            c.flyable_at
+                .push(t.is_some_and(|t| t.power_required <= pa && t.max_section_lift <= cmax));
+            c.climb_rate.push(climb.map(|c| c.rate));
+            if let Some(t) = t {
+                ranges.add(v, flight::trim_warnings(f, &t).0);
+            }
+        }
+        c
+    }
 }
 
 /// Collects warnings over a range of speeds, one line per kind.
@@ -323,18 +377,19 @@ pub fn flight_performance(
     let f = flight_model(&i.bird, &i.wingbeat, &i.air, i.mode).map_err(js_err)?;
     let env = f.envelope();
     let speeds = speed_grid(&i.speeds, &f, &env)?;
-    let count = speeds.len();
+    let mut ranges = WarningRanges::default();
+    let c = Curves::new(&f, &speeds, &mut ranges);
     let mut out = PerformanceOutput {
-        speed: Vec::with_capacity(count),
-        power_required: Vec::with_capacity(count),
-        flap_amplitude: Vec::with_capacity(count),
-        root_angle: Vec::with_capacity(count),
-        max_section_lift: Vec::with_capacity(count),
-        climb_rate: Vec::with_capacity(count),
-        efficiency: Vec::with_capacity(count),
-        chemical_power: Vec::with_capacity(count),
-        cost_of_transport: Vec::with_capacity(count),
-        flyable_at: Vec::with_capacity(count),
+        speed: arrays::numbers(&speeds),
+        power_required: arrays::nullable(&c.power_required),
+        flap_amplitude: arrays::nullable(&c.flap_amplitude),
+        root_angle: arrays::nullable(&c.root_angle),
+        max_section_lift: arrays::nullable(&c.max_section_lift),
+        climb_rate: arrays::nullable(&c.climb_rate),
+        efficiency: arrays::nullable(&c.efficiency),
+        chemical_power: arrays::nullable(&c.chemical_power),
+        cost_of_transport: arrays::nullable(&c.cost_of_transport),
+        flyable_at: arrays::booleans(&c.flyable_at),
         power_available: f.bird().power_available_w,
         max_lift_coefficient: f.bird().max_lift_coefficient,
         min_speed: limited(env.min_speed),
@@ -361,27 +416,6 @@ pub fn flight_performance(
         weight: f.weight(),
         warnings: Vec::new(),
     };
-    let (pa, cmax) = (f.bird().power_available_w, f.bird().max_lift_coefficient);
-    let mut ranges = WarningRanges::default();
-    for &v in &speeds {
-        let t = f.trim(v, 0.0).ok();
-        let chem = t.map(|t| f.chemical_power(t.power_required));
-        out.speed.push(v);
-        out.power_required.push(t.map(|t| t.power_required));
-        out.flap_amplitude.push(t.map(|t| t.flap_amplitude));
-        out.root_angle.push(t.map(|t| t.root_angle));
-        out.max_section_lift.push(t.map(|t| t.max_section_lift));
-        out.efficiency.push(t.and_then(|t| t.efficiency));
-        out.chemical_power.push(chem);
-        out.cost_of_transport
-            .push(chem.map(|c| f.cost_of_transport(v, c)));
-        out.flyable_at
-            .push(t.is_some_and(|t| t.power_required <= pa && t.max_section_lift <= cmax));
-        out.climb_rate.push(f.climb(v).map(|c| c.rate));
-        if let Some(t) = t {
-            ranges.add(v, flight::trim_warnings(&f, &t).0);
-        }
-    }
     out.warnings = ranges.lines();
     let w = &mut out.warnings;
     out.flyable = FlyableSpeeds {

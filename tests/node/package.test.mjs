@@ -30,8 +30,12 @@ after(() => {
   if (dir) fs.rmSync(dir, { recursive: true, force: true });
 });
 
-test("the tarball holds the entry points, types, wasm, README and LICENSE, and nothing else", () => {
-  const files = packed.files.map((f) => f.path).sort();
+test("the tarball holds the entry points, types, wasm, its JS snippet, README and LICENSE, and nothing else", () => {
+  // wasm-bindgen names the snippet's folder by a hash of the crate.
+  const snippet = /^web\/snippets\/flapline-[0-9a-f]{16}\/inline0\.js$/;
+  const all = packed.files.map((f) => f.path).sort();
+  assert.equal(all.filter((f) => snippet.test(f)).length, 1, all.join(", "));
+  const files = all.filter((f) => !snippet.test(f));
   assert.deepEqual(files, [
     "LICENSE",
     "README.md",
