@@ -32,10 +32,10 @@ pub struct Body {
 
 /// A complex number, for the harmonic amplitudes X of Re(X·e^{iωt}).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-struct C(f64, f64);
+pub(crate) struct C(pub(crate) f64, pub(crate) f64);
 
 impl C {
-    fn add(self, o: C) -> C {
+    pub(crate) fn add(self, o: C) -> C {
         C(self.0 + o.0, self.1 + o.1)
     }
     fn sub(self, o: C) -> C {
@@ -44,7 +44,7 @@ impl C {
     fn mul(self, o: C) -> C {
         C(self.0 * o.0 - self.1 * o.1, self.0 * o.1 + self.1 * o.0)
     }
-    fn scale(self, k: f64) -> C {
+    pub(crate) fn scale(self, k: f64) -> C {
         C(self.0 * k, self.1 * k)
     }
     fn div(self, o: C) -> C {
@@ -55,27 +55,49 @@ impl C {
         )
     }
     /// The first harmonic of a signal: c·cos ωt + s·sin ωt = Re((c − is)e^{iωt}).
-    fn of(s: &Signal) -> C {
+    pub(crate) fn of(s: &Signal) -> C {
         C(s.cos[0], -s.sin[0])
     }
     /// Back to a zero-mean first-harmonic signal.
-    fn signal(self) -> Signal {
+    pub(crate) fn signal(self) -> Signal {
         Signal::first(0.0, self.0, -self.1)
     }
 }
 
-/// The first harmonic of a quadratic form linearised about the mean load
-/// vector: 2·ūᵀ·M·U, as a complex amplitude.
-fn linearised(form: &QuadForm, mean: &[f64; var::LEN], amp: &[C; var::LEN]) -> C {
-    let mut f = C::default();
-    for (i, row) in form.0.iter().enumerate() {
-        for (j, m) in row.iter().enumerate() {
-            if *m != 0.0 && mean[i] != 0.0 {
-                f = f.add(amp[j].scale(2.0 * m * mean[i]));
+/// The gradient of a quadratic form at the mean load vector, g = 2·Mᵀ·ū:
+/// the first harmonic of the form linearised about ū is g·U.
+fn gradient(form: &QuadForm, mean: &[f64; var::LEN]) -> [f64; var::LEN] {
+    let mut g = [0.0; var::LEN];
+    for (row, &m_i) in form.0.iter().zip(mean) {
+        if m_i != 0.0 {
+            for (g_j, &m) in g.iter_mut().zip(row) {
+                *g_j += 2.0 * m * m_i;
             }
         }
     }
-    f
+    g
+}
+
+/// g·U for a real gradient g and complex amplitudes U.
+fn dot(g: &[f64; var::LEN], amp: &[C; var::LEN]) -> C {
+    g.iter()
+        .zip(amp)
+        .fold(C::default(), |f, (&g, &a)| f.add(a.scale(g)))
+}
+
+/// The gradients of the lift and of the pitching moment about the centre
+/// of mass, G = M_y − x_r·L − z_r·T, at the mean load vector.
+fn lift_and_pitch(
+    wing: &Wing,
+    body: &Body,
+    mean: &[f64; var::LEN],
+) -> ([f64; var::LEN], [f64; var::LEN]) {
+    let f = wing.forms();
+    let lift = gradient(&f.lift, mean);
+    let (moment, thrust) = (gradient(&f.pitch_moment, mean), gradient(&f.thrust, mean));
+    let pitch =
+        std::array::from_fn(|j| moment[j] - body.root_x * lift[j] - body.root_z * thrust[j]);
+    (lift, pitch)
 }
 
 /// Complex amplitudes of the body response: heave Z of the centre of mass
@@ -105,44 +127,87 @@ pub fn respond(wing: &Wing, body: &Body, kin: &Kinematics) -> (Response, Kinemat
     let u = free.load_signals();
     let mean: [f64; var::LEN] = std::array::from_fn(|i| u[i].mean);
     let base: [C; var::LEN] = std::array::from_fn(|i| C::of(&u[i]));
-    // Unit responses: Z = 1 gives h' = iω, α0 = −iω; Θ = 1 gives
-    // h' = −iωx_r and α0 = 1 + iωx_r.
-    let iw = C(0.0, w);
-    let mut by_z = [C::default(); var::LEN];
-    by_z[var::HEAVE_RATE] = iw;
-    by_z[var::ALPHA0] = iw.scale(-1.0);
-    let mut by_t = [C::default(); var::LEN];
-    by_t[var::HEAVE_RATE] = iw.scale(-body.root_x);
-    by_t[var::ALPHA0] = C(1.0, 0.0).add(iw.scale(body.root_x));
-
-    let f = wing.forms();
-    let pitch_form = |amp: &[C; var::LEN]| {
-        linearised(&f.pitch_moment, &mean, amp)
-            .sub(linearised(&f.lift, &mean, amp).scale(body.root_x))
-            .sub(linearised(&f.thrust, &mean, amp).scale(body.root_z))
-    };
-    let (l0, lz, lt) = (
-        linearised(&f.lift, &mean, &base),
-        linearised(&f.lift, &mean, &by_z),
-        linearised(&f.lift, &mean, &by_t),
-    );
-    let (g0, gz, gt) = (pitch_form(&base), pitch_form(&by_z), pitch_form(&by_t));
-    // [−μω² − 2L_Z, −2L_Θ; −2G_Z, −ιω² − 2G_Θ]·[Z; Θ] = [2L0; 2G0].
-    let a11 = C(-body.mu * w * w, 0.0).sub(lz.scale(2.0));
-    let a12 = lt.scale(-2.0);
-    let a21 = gz.scale(-2.0);
-    let a22 = C(-body.iota * w * w, 0.0).sub(gt.scale(2.0));
-    let (b1, b2) = (l0.scale(2.0), g0.scale(2.0));
-    let det = a11.mul(a22).sub(a12.mul(a21));
-    let z = b1.mul(a22).sub(a12.mul(b2)).div(det);
-    let theta = a11.mul(b2).sub(a21.mul(b1)).div(det);
-
+    let [(z, theta)] = BodyResponse::new(wing, body, w, &mean).to([&base]);
     let heave = z.signal();
     let pitch = theta.signal();
     free.pitch = pitch;
     // h = z − x_r·τ, so h' = z' − x_r·τ'.
     free.heave_rate = heave.combine(1.0, &pitch, -body.root_x).derivative(w);
     (Response { heave, pitch }, free)
+}
+
+/// The linear heave and pitch response of the body at frequency ω about a
+/// mean load vector: the 2×2 complex system of [`respond`], set up once and
+/// solved for any number of harmonic forcings (it depends on the mean state
+/// and ω only, so a flap amplitude and a sweep can be solved for apart and
+/// superposed).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct BodyResponse {
+    /// Gradients of the lift and of the pitching moment at the mean.
+    lift: [f64; var::LEN],
+    pitch: [f64; var::LEN],
+    /// Load-vector amplitudes per unit heave Z and per unit pitch Θ.
+    by_z: [C; var::LEN],
+    by_t: [C; var::LEN],
+    /// The system matrix [a11 a12; a21 a22] and its determinant.
+    a: [C; 4],
+    det: C,
+}
+
+impl BodyResponse {
+    /// The system at frequency ω > 0 about the mean load vector `mean`.
+    pub(crate) fn new(wing: &Wing, body: &Body, w: f64, mean: &[f64; var::LEN]) -> Self {
+        // Unit responses: Z = 1 gives h' = iω, α0 = −iω; Θ = 1 gives
+        // h' = −iωx_r and α0 = 1 + iωx_r.
+        let iw = C(0.0, w);
+        let mut by_z = [C::default(); var::LEN];
+        by_z[var::HEAVE_RATE] = iw;
+        by_z[var::ALPHA0] = iw.scale(-1.0);
+        let mut by_t = [C::default(); var::LEN];
+        by_t[var::HEAVE_RATE] = iw.scale(-body.root_x);
+        by_t[var::ALPHA0] = C(1.0, 0.0).add(iw.scale(body.root_x));
+        let (lift, pitch) = lift_and_pitch(wing, body, mean);
+        let (lz, lt) = (dot(&lift, &by_z), dot(&lift, &by_t));
+        let (gz, gt) = (dot(&pitch, &by_z), dot(&pitch, &by_t));
+        // [−μω² − 2L_Z, −2L_Θ; −2G_Z, −ιω² − 2G_Θ]·[Z; Θ] = [2L0; 2G0].
+        let a11 = C(-body.mu * w * w, 0.0).sub(lz.scale(2.0));
+        let a12 = lt.scale(-2.0);
+        let a21 = gz.scale(-2.0);
+        let a22 = C(-body.iota * w * w, 0.0).sub(gt.scale(2.0));
+        BodyResponse {
+            lift,
+            pitch,
+            by_z,
+            by_t,
+            a: [a11, a12, a21, a22],
+            det: a11.mul(a22).sub(a12.mul(a21)),
+        }
+    }
+
+    /// Heave Z and pitch Θ amplitudes driven by each forcing in `bases`.
+    pub(crate) fn to<const N: usize>(&self, bases: [&[C; var::LEN]; N]) -> [(C, C); N] {
+        let [a11, a12, a21, a22] = self.a;
+        bases.map(|base| {
+            let (b1, b2) = (
+                dot(&self.lift, base).scale(2.0),
+                dot(&self.pitch, base).scale(2.0),
+            );
+            let z = b1.mul(a22).sub(a12.mul(b2)).div(self.det);
+            let theta = a11.mul(b2).sub(a21.mul(b1)).div(self.det);
+            (z, theta)
+        })
+    }
+
+    /// The load-vector amplitudes of a forcing `base` with the body's
+    /// response added: base + Z·(per unit Z) + Θ·(per unit Θ).
+    pub(crate) fn with_response(&self, base: &[C; var::LEN], (z, theta): (C, C)) -> [C; var::LEN] {
+        // The body moves α0 and h' only.
+        let mut u = *base;
+        for i in [var::ALPHA0, var::HEAVE_RATE] {
+            u[i] = u[i].add(self.by_z[i].mul(z)).add(self.by_t[i].mul(theta));
+        }
+        u
+    }
 }
 
 /// Stability of the body's heave and pitch about the mean state of a
@@ -177,18 +242,9 @@ impl Stability {
 pub fn stability(wing: &Wing, body: &Body, kin: &Kinematics) -> Stability {
     let u = kin.load_signals();
     let mean: [f64; var::LEN] = std::array::from_fn(|i| u[i].mean);
-    let f = wing.forms();
-    let unit = |j: usize| {
-        let mut a = [C::default(); var::LEN];
-        a[j] = C(1.0, 0.0);
-        a
-    };
-    let grad = |form: &QuadForm, j: usize| linearised(form, &mean, &unit(j)).0;
-    let pitch = |j: usize| {
-        grad(&f.pitch_moment, j) - body.root_x * grad(&f.lift, j) - body.root_z * grad(&f.thrust, j)
-    };
-    let (la, lh) = (grad(&f.lift, var::ALPHA0), grad(&f.lift, var::HEAVE_RATE));
-    let (ga, gh) = (pitch(var::ALPHA0), pitch(var::HEAVE_RATE));
+    let (lift, pitch) = lift_and_pitch(wing, body, &mean);
+    let (la, lh) = (lift[var::ALPHA0], lift[var::HEAVE_RATE]);
+    let (ga, gh) = (pitch[var::ALPHA0], pitch[var::HEAVE_RATE]);
     let x = body.root_x;
     // Coefficients of W and of Θ, sΘ in the perturbed lift and moment.
     let (lz, lt0, lt1) = (lh - la, la, x * (la - lh));
@@ -216,6 +272,10 @@ fn largest_real_root_part(b: f64, c: f64, d: f64) -> f64 {
     let (mut lo, mut hi) = (-r, r);
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);
+        // Stop once the bracket is two adjacent floats.
+        if mid <= lo || mid >= hi {
+            break;
+        }
         if p(mid) < 0.0 {
             lo = mid;
         } else {

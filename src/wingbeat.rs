@@ -325,7 +325,7 @@ pub struct MaxAlpha {
 }
 
 /// Power below which efficiency is reported as undefined [ρSv³].
-const POWER_FLOOR: f64 = 1e-300;
+pub(crate) const POWER_FLOOR: f64 = 1e-300;
 
 /// Analyse one cycle of `kin` on `wing`.
 pub fn analyse(wing: &Wing, kin: &Kinematics) -> Cycle {

@@ -54,14 +54,35 @@ fn performance(id: &str, mode: Mode) -> Value {
     })
 }
 
+/// The speeds that minimise a curve (least power, longest range, best
+/// climb): where a smooth f has its minimum, f changes only by about
+/// f''·δv²/2, so values computed to round-off (1e-16 relative) fix the
+/// minimiser only to about √1e-16 = 1e-8 relative, and a search lands
+/// anywhere within that band depending on the round-off of each trial.
+/// (Measured: a change of the free trim's arithmetic at the 1e-15 level moved
+/// the rock pigeon's free maximum-range speed by 4e-9 relative.)
+const MINIMISER_TOL: f64 = 1e-7;
+
+/// Whether `path` names a minimising speed (see [`MINIMISER_TOL`]).
+fn is_minimiser(path: &str) -> bool {
+    path.ends_with(".minPowerSpeed")
+        || path.ends_with(".maxRangeSpeed")
+        || path.ends_with(".bestClimb[1]")
+}
+
 /// Numbers agree to 1e-9 relative (solver tolerances are 1e-10 and
-/// below); everything else exactly.
+/// below), minimising speeds to [`MINIMISER_TOL`]; everything else exactly.
 fn same(a: &Value, b: &Value, path: &str) {
     match (a, b) {
         (Value::Number(x), Value::Number(y)) => {
             let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+            let tol = if is_minimiser(path) {
+                MINIMISER_TOL
+            } else {
+                1e-9
+            };
             assert!(
-                (x - y).abs() <= 1e-9 * y.abs().max(1e-12),
+                (x - y).abs() <= tol * y.abs().max(1e-12),
                 "{path}: {x} vs golden {y}"
             );
         }

@@ -45,7 +45,7 @@ impl Flight {
     pub(super) fn climb_from(&self, v: f64, start: &mut ClimbStart) -> Option<Climb> {
         match self.mode {
             Mode::Tethered => self.climb_tethered(v, start),
-            Mode::Free => self.climb_general(v),
+            Mode::Free => self.climb_free(v, start),
         }
     }
 
@@ -164,40 +164,80 @@ impl Flight {
         })
     }
 
-    /// The climb in either mode by root finding on full trims.
+    /// The climb in either mode by root finding on full trims, over the
+    /// whole bracket from the glide to the largest angle.
     fn climb_general(&self, v: f64) -> Option<Climb> {
         let g0 = self.glide_angle(v).unwrap_or(-GAMMA_MAX);
-        let pa = self.bird.power_available_w.max(1e-12);
-        let cmax = self.bird.max_lift_coefficient;
-        // Relative excesses over the power and stall limits (positive past a
-        // limit; margins elsewhere are positive inside): both grow with γ, and the
-        // binding one reaches zero first.
-        let excesses = |g: f64| {
-            self.trim(v, g).ok().map(|t| {
-                (
-                    (t.power_required - pa) / pa,
-                    t.max_section_lift / cmax - 1.0,
-                )
-            })
-        };
-        // No trim below the glide angle means no flapping is needed (count
-        // it feasible); above it, that no flap amplitude up to π will do.
-        let excess =
-            |g: f64| excesses(g).map_or(if g < g0 { -1.0 } else { 1.0 }, |(p, s)| p.max(s));
         let lo = g0 + 1e-12 * (1.0 + g0.abs());
+        let excess = |g: f64| self.excess(v, g0, g);
         if excess(lo) > 0.0 {
             return None;
         }
         if excess(GAMMA_MAX) <= 0.0 {
-            return Some(Climb {
-                rate: v * GAMMA_MAX.sin(),
-                angle: GAMMA_MAX,
-                limited_by: Limit::Angle,
-            });
+            return Some(self.limited_climb(v, GAMMA_MAX, Limit::Angle));
         }
         let g = solve::root(excess, lo, GAMMA_MAX, ANGLE_TOL)?;
-        // A root at the jump to "no trim" is the flap-amplitude limit.
-        let limited_by = match excesses(g) {
+        Some(self.classify(v, g))
+    }
+
+    /// The climb in free flight: the root of the same excess as
+    /// [`Self::climb_general`], bracketed about the tethered climb angle and
+    /// widened eightfold until the excess changes sign (the body's motion
+    /// changes power and lift by well under a percent, so the two angles
+    /// are close); the whole bracket where that fails.
+    fn climb_free(&self, v: f64, start: &mut ClimbStart) -> Option<Climb> {
+        let Some(tethered) = self.climb_tethered(v, start) else {
+            return self.climb_general(v);
+        };
+        // Without flapping the body does not move: the free glide is the
+        // tethered one.
+        let g0 = start.glide.last.map_or(-GAMMA_MAX, |(_, x)| x.asin());
+        let lo = g0 + 1e-12 * (1.0 + g0.abs());
+        let excess = |g: f64| self.excess(v, g0, g);
+        let g_t = tethered.angle;
+        // At the glide the wings do not flap, so free and tethered flight
+        // agree there: the tethered climb exists, so the glide is feasible.
+        if tethered.limited_by == Limit::Angle {
+            return self.climb_general(v);
+        }
+        let mut width = 1e-4 + 1e-3 * g_t.abs();
+        for _ in 0..6 {
+            let (a, b) = ((g_t - width).max(lo), (g_t + width).min(GAMMA_MAX));
+            if excess(a) <= 0.0 && excess(b) > 0.0 {
+                let g = solve::root(excess, a, b, ANGLE_TOL)?;
+                return Some(self.classify(v, g));
+            }
+            width *= 8.0;
+        }
+        self.climb_general(v)
+    }
+
+    /// Relative excesses over the power and stall limits at speed v and
+    /// climb angle γ (positive past a limit): both grow with γ, and the
+    /// binding one reaches zero first. None where there is no trim.
+    fn excesses(&self, v: f64, g: f64) -> Option<(f64, f64)> {
+        let pa = self.bird.power_available_w.max(1e-12);
+        let cmax = self.bird.max_lift_coefficient;
+        self.trim(v, g).ok().map(|t| {
+            (
+                (t.power_required - pa) / pa,
+                t.max_section_lift / cmax - 1.0,
+            )
+        })
+    }
+
+    /// The larger excess at γ; where there is no trim, feasible below the
+    /// glide angle γ0 (no flapping is needed) and infeasible above it (no
+    /// flap amplitude up to π will do).
+    fn excess(&self, v: f64, g0: f64, g: f64) -> f64 {
+        self.excesses(v, g)
+            .map_or(if g < g0 { -1.0 } else { 1.0 }, |(p, s)| p.max(s))
+    }
+
+    /// The climb at the root γ of the excess, with the limit that binds
+    /// there (a root at the jump to "no trim" is the flap-amplitude limit).
+    fn classify(&self, v: f64, g: f64) -> Climb {
+        let limited_by = match self.excesses(v, g) {
             Some((p, s)) if p.max(s) > -1e-6 => {
                 if p >= s {
                     Limit::Power
@@ -207,11 +247,15 @@ impl Flight {
             }
             _ => Limit::Amplitude,
         };
-        Some(Climb {
-            rate: v * g.sin(),
-            angle: g,
+        self.limited_climb(v, g, limited_by)
+    }
+
+    fn limited_climb(&self, v: f64, angle: f64, limited_by: Limit) -> Climb {
+        Climb {
+            rate: v * angle.sin(),
+            angle,
             limited_by,
-        })
+        }
     }
 }
 
@@ -312,6 +356,31 @@ mod tests {
                         "κ={kappa} v={v}: {} vs {}",
                         a.rate,
                         b.rate
+                    );
+                    assert_eq!(a.limited_by, b.limited_by, "κ={kappa} v={v}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn free_climb_from_the_tethered_angle_matches_general_search() {
+        // The bracket about the tethered angle against the search over the
+        // whole range: both solve the same excess to 1e-11 in the angle.
+        for (kappa, aft) in [(0.0, 0.0), (0.5, 0.01), (0.8, -0.005)] {
+            let b = crate::flight::Bird {
+                root_aft_m: aft,
+                ..pigeon()
+            };
+            let f = Flight::new(b, stroke(kappa), 1.225, Mode::Free).unwrap();
+            for k in 0..120 {
+                let v = 3.0 + 0.2 * k as f64;
+                let (fast, slow) = (f.climb(v), f.climb_general(v));
+                assert_eq!(fast.is_some(), slow.is_some(), "κ={kappa} v={v}");
+                if let (Some(a), Some(b)) = (fast, slow) {
+                    assert!(
+                        (a.rate - b.rate).abs() < 1e-9,
+                        "κ={kappa} v={v}: {a:?} {b:?}"
                     );
                     assert_eq!(a.limited_by, b.limited_by, "κ={kappa} v={v}");
                 }

@@ -24,6 +24,7 @@ mod bird;
 mod climb;
 mod economy;
 mod envelope;
+mod free;
 mod range;
 mod trim;
 
@@ -39,9 +40,9 @@ pub use range::{Range, RangePoint};
 pub use trim::{trim_warnings, NoTrim, Trim};
 
 use crate::error::Error;
-use crate::free_flight::{self, Body};
+use crate::free_flight::Body;
 use crate::lifting_line::{var, Wing};
-use crate::wingbeat::{self, Wingbeat};
+use crate::wingbeat::Wingbeat;
 use trim::Tethered;
 
 /// Tethered (body fixed) or free (body heaves and pitches) flight.
@@ -240,8 +241,11 @@ impl Flight {
         }
     }
 
-    /// Full cycle analysis (either mode) of the wingbeat of amplitude Φ.
-    fn cycle(&self, omega: f64, alpha0: f64, phi: f64) -> wingbeat::Cycle {
+    /// Full cycle analysis (either mode) of the wingbeat of amplitude Φ:
+    /// the general route, against which the trims' closed forms are tested.
+    #[cfg(test)]
+    fn cycle(&self, omega: f64, alpha0: f64, phi: f64) -> crate::wingbeat::Cycle {
+        use crate::{free_flight, wingbeat};
         let kin = self.wingbeat(omega, alpha0, phi).kinematics();
         match self.mode {
             Mode::Tethered => wingbeat::analyse(&self.wing, &kin),

@@ -1,5 +1,6 @@
 //! Trim at one speed and climb angle, and its warnings.
 
+use super::free::{self, FreeCycle};
 use super::{Flight, Mode};
 use crate::free_flight;
 use crate::lifting_line::{var, SectionLift, Wing};
@@ -168,11 +169,11 @@ impl Flight {
                 }
             }
             Mode::Free => {
-                // ⟨T⟩ is exactly quadratic in Φ: fit it from three cycles.
-                let t0 = self.cycle(omega, alpha0, 0.0).mean.thrust;
-                let tp = self.cycle(omega, alpha0, 1.0).mean.thrust;
-                let tm = self.cycle(omega, alpha0, -1.0).mean.thrust;
-                let (c2, c1, c0) = (0.5 * (tp + tm) - t0, 0.5 * (tp - tm), t0 - thrust);
+                // ⟨T⟩ is exactly quadratic in Φ (super::free).
+                let cycle = FreeCycle::new(self, omega, alpha0);
+                let forms = self.wing.forms();
+                let thrust_of = cycle.quadratic(&forms.thrust);
+                let (c2, c1, c0) = (thrust_of.0, thrust_of.1, thrust_of.2 - thrust);
                 let disc = c1 * c1 - 4.0 * c2 * c0;
                 if c2.is_nan() || c2 <= 0.0 {
                     return Err(NoTrim::NoThrust);
@@ -189,14 +190,17 @@ impl Flight {
                 if phi.is_nan() || phi > wingbeat::FLAP_AMPLITUDE_MAX {
                     return Err(NoTrim::Amplitude(phi));
                 }
-                let c = self.cycle(omega, alpha0, phi);
+                let power = free::at(cycle.quadratic(&forms.power), phi);
+                let mean_thrust = free::at(thrust_of, phi);
+                let (max_section_lift, max_alpha) = cycle.extremes(self, phi);
+                let flapping = power > wingbeat::POWER_FLOOR;
                 Cycle {
                     phi,
-                    power: c.mean.power,
-                    max_section_lift: c.max_section_lift,
-                    efficiency: c.efficiency,
-                    efficiency_classic: c.efficiency_classic,
-                    max_alpha: c.max_alpha,
+                    power,
+                    max_section_lift,
+                    efficiency: flapping.then(|| (mean_thrust - cycle.glide_thrust(self)) / power),
+                    efficiency_classic: flapping.then(|| mean_thrust / power),
+                    max_alpha,
                 }
             }
         };
@@ -325,6 +329,49 @@ mod tests {
         assert!((t.max_section_lift - c.max_section_lift).abs() < 1e-12);
         assert!((t.efficiency.unwrap() - c.efficiency.unwrap()).abs() < 1e-12);
         assert!((t.efficiency_classic.unwrap() - c.efficiency_classic.unwrap()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn free_closed_form_matches_general_cycle() {
+        // The free trim's quadratic in Φ against the general route: the
+        // body response and a full cycle analysis of the trimmed wingbeat,
+        // with sweep (which adds the Φ-linear thrust term) and without,
+        // root off the centre of mass in both directions. Both are exact,
+        // so they agree to round-off (1e-12 relative).
+        for (sweep, aft, above) in [(0.0, 0.0, 0.0), (0.1, 0.01, 0.005), (0.05, -0.004, -0.01)] {
+            let b = Bird {
+                root_aft_m: aft,
+                root_above_m: above,
+                ..pigeon()
+            };
+            let s = Stroke {
+                mean_twist_gradient: 0.02,
+                sweep_amplitude: sweep,
+                sweep_phase: 0.7,
+                ..stroke(0.4)
+            };
+            let f = Flight::new(b, s, 1.1, Mode::Free).unwrap();
+            for (v, gamma) in [(9.0, 0.0), (13.0, 0.08), (18.0, -0.03)] {
+                let t = f.trim(v, gamma).unwrap();
+                let c = f.cycle(t.omega, t.root_angle, t.flap_amplitude);
+                let (lift, thrust) = f.requirements(v, gamma);
+                let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1e-3);
+                assert!(close(c.mean.thrust, thrust), "v={v}: thrust");
+                assert!(close(c.mean.lift, lift), "v={v}: lift");
+                let rho_sv3 = f.density * f.one_wing * v.powi(3);
+                assert!(
+                    close(t.power_required, 2.0 * c.mean.power * rho_sv3),
+                    "v={v}: power"
+                );
+                assert!(close(t.max_section_lift, c.max_section_lift), "v={v}: c_l");
+                assert!(
+                    close(t.efficiency.unwrap(), c.efficiency.unwrap()),
+                    "v={v}: η"
+                );
+                assert!(close(t.max_alpha.alpha0, c.max_alpha.alpha0), "v={v}: α0");
+                assert!(close(t.max_alpha.alpha1, c.max_alpha.alpha1), "v={v}: α1");
+            }
+        }
     }
 
     #[test]

@@ -2,8 +2,6 @@
 //! characteristic speeds with their flyable flags (SI units; angles in
 //! radians).
 
-use std::collections::BTreeMap;
-
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
@@ -307,23 +305,30 @@ impl Curves {
     }
 }
 
-/// Collects warnings over a range of speeds, one line per kind.
+/// Collects warnings over a range of speeds, one line per kind (a short
+/// list searched in order: a curve has a handful of kinds).
 #[derive(Default)]
-pub(super) struct WarningRanges(BTreeMap<&'static str, (Warning, f64, f64)>);
+pub(super) struct WarningRanges(Vec<(Warning, f64, f64)>);
 
 impl WarningRanges {
     /// Record the warnings at one speed [m/s].
     pub(super) fn add(&mut self, speed: f64, warnings: Vec<Warning>) {
         for w in warnings {
-            let e = self.0.entry(w.kind()).or_insert((w, speed, speed));
-            e.1 = e.1.min(speed);
-            e.2 = e.2.max(speed);
+            match self.0.iter_mut().find(|e| e.0.kind() == w.kind()) {
+                Some(e) => {
+                    e.1 = e.1.min(speed);
+                    e.2 = e.2.max(speed);
+                }
+                None => self.0.push((w, speed, speed)),
+            }
         }
     }
-    /// One line per kind, with the speeds where it applies.
-    pub(super) fn lines(self) -> Vec<String> {
+    /// One line per kind, in the order of the kinds' names, with the speeds
+    /// where it applies.
+    pub(super) fn lines(mut self) -> Vec<String> {
+        self.0.sort_by_key(|e| e.0.kind());
         self.0
-            .into_values()
+            .into_iter()
             .map(|(text, lo, hi)| {
                 if lo == hi {
                     format!("{text} (at {lo:.3} m/s)")

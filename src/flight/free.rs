@@ -1,0 +1,129 @@
+//! The free-flight cycle at one speed and mean state, in closed form in the
+//! flap amplitude Φ.
+//!
+//! The body's heave and pitch respond linearly to the harmonic part of the
+//! wingbeat about its mean state ([`crate::free_flight`]), so the harmonic
+//! load vector is U = Φ·V_f + V_s: V_f per unit flap amplitude and V_s from
+//! the sweep, each with the body's response included, from one 2×2 system
+//! set up once. Every cycle mean is then an exact quadratic in Φ,
+//! ⟨Q⟩ = Q(ū) + ½Re(Uᴴ·Q·U) = Q(ū) + q_ss + 2Φ·q_fs + Φ²·q_ff,
+//! so a free trim costs one response and a few quadratic forms, where a
+//! general cycle analysis per trial amplitude cost four of each.
+
+use super::Flight;
+use crate::free_flight::{BodyResponse, C};
+use crate::lifting_line::{var, LoadVector, QuadForm};
+use crate::wingbeat::{self, MaxAlpha, Signal};
+
+/// Q·a for a real form Q and complex a.
+fn times(q: &QuadForm, a: &[C; var::LEN]) -> [C; var::LEN] {
+    let mut out = [C::default(); var::LEN];
+    for (o, row) in out.iter_mut().zip(&q.0) {
+        let (mut re, mut im) = (0.0, 0.0);
+        for (&c, x) in row.iter().zip(a) {
+            re += c * x.0;
+            im += c * x.1;
+        }
+        *o = C(re, im);
+    }
+    out
+}
+
+/// ½Re(aᴴ·b): with b = Q·c, the cycle mean of the product of two first
+/// harmonics a, c through a symmetric real form Q.
+fn half_re(a: &[C; var::LEN], b: &[C; var::LEN]) -> f64 {
+    0.5 * a
+        .iter()
+        .zip(b)
+        .map(|(x, y)| x.0 * y.0 + x.1 * y.1)
+        .sum::<f64>()
+}
+
+/// The free-flight cycle of a [`Flight`] at one frequency and mean α0.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct FreeCycle {
+    /// The mean load vector ū.
+    mean: LoadVector,
+    /// Harmonic load vector per unit flap amplitude, response included.
+    per_flap: [C; var::LEN],
+    /// Harmonic load vector of the sweep, response included.
+    rest: [C; var::LEN],
+}
+
+/// Coefficients (c2, c1, c0) of a cycle mean c2·Φ² + c1·Φ + c0.
+pub(super) type Quadratic = (f64, f64, f64);
+
+impl FreeCycle {
+    /// The cycle at frequency ω and mean α0 [rad].
+    pub(super) fn new(f: &Flight, omega: f64, alpha0: f64) -> FreeCycle {
+        let flap = f.wingbeat(omega, alpha0, 1.0);
+        let unit_flap = wingbeat::Wingbeat {
+            sweep_amplitude: 0.0,
+            ..flap
+        }
+        .kinematics()
+        .load_signals();
+        let sweep = f.wingbeat(omega, alpha0, 0.0).kinematics().load_signals();
+        let mean: LoadVector = std::array::from_fn(|i| sweep[i].mean);
+        let base_f: [C; var::LEN] = std::array::from_fn(|i| C::of(&unit_flap[i]));
+        let base_s: [C; var::LEN] = std::array::from_fn(|i| C::of(&sweep[i]));
+        if omega <= 0.0 {
+            return FreeCycle {
+                mean,
+                per_flap: base_f,
+                rest: base_s,
+            };
+        }
+        let body = BodyResponse::new(&f.wing, &f.body(), omega, &mean);
+        let [rf, rs] = body.to([&base_f, &base_s]);
+        FreeCycle {
+            mean,
+            per_flap: body.with_response(&base_f, rf),
+            rest: body.with_response(&base_s, rs),
+        }
+    }
+
+    /// The cycle mean of the load `q` as a quadratic in Φ.
+    pub(super) fn quadratic(&self, q: &QuadForm) -> Quadratic {
+        let (qf, qs) = (times(q, &self.per_flap), times(q, &self.rest));
+        (
+            half_re(&self.per_flap, &qf),
+            2.0 * half_re(&self.per_flap, &qs),
+            q.eval(&self.mean) + half_re(&self.rest, &qs),
+        )
+    }
+
+    /// The signal of load-vector entry `i` at flap amplitude Φ.
+    fn signal(&self, i: usize, phi: f64) -> Signal {
+        let mut s = self.per_flap[i].scale(phi).add(self.rest[i]).signal();
+        s.mean = self.mean[i];
+        s
+    }
+
+    /// Largest section |c_l| and the largest |α0| and |α1| at amplitude Φ.
+    pub(super) fn extremes(&self, f: &Flight, phi: f64) -> (f64, MaxAlpha) {
+        let (a0, a1) = (self.signal(var::ALPHA0, phi), self.signal(var::ALPHA1, phi));
+        (
+            wingbeat::max_section_lift(&f.wing, &a0, &a1),
+            MaxAlpha {
+                alpha0: a0.max_abs(),
+                alpha1: a1.max_abs(),
+            },
+        )
+    }
+
+    /// Thrust of the same wing at the same mean angles without flapping,
+    /// T_glide = −D_i(ᾱ0, ᾱ1) [ρSv²], as [`wingbeat::analyse`] has it.
+    pub(super) fn glide_thrust(&self, f: &Flight) -> f64 {
+        let mut glide: LoadVector = [0.0; var::LEN];
+        glide[var::ONE] = 1.0;
+        glide[var::ALPHA0] = self.mean[var::ALPHA0];
+        glide[var::ALPHA1] = self.mean[var::ALPHA1];
+        f.wing.forms().thrust.eval(&glide)
+    }
+}
+
+/// c2·Φ² + c1·Φ + c0.
+pub(super) fn at((c2, c1, c0): Quadratic, phi: f64) -> f64 {
+    (c2 * phi + c1) * phi + c0
+}
