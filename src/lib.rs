@@ -22,6 +22,7 @@ pub mod presets;
 pub mod series;
 pub mod solve;
 pub mod spec;
+pub mod special;
 pub mod validity;
 pub mod vlm;
 pub mod wasm;
