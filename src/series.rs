@@ -1,22 +1,30 @@
 //! Series of the lifting line that depend on the aspect ratio alone.
 //!
-//! Every series here has smooth terms with a known power-law tail, so its
-//! partial sums at N, 2N, 4N, 8N terms are combined by Richardson
-//! extrapolation, each level removing one power of 1/N from the truncation
-//! error. The cost is fixed (independent of every input but A), and the
-//! tests compare the results with closed forms (digamma functions) and with
-//! brute-force sums a hundred times longer: agreement is 1e-13 relative or
-//! better for 0.5 ≤ A ≤ 100.
-//!
 //! Notation (seed eq. 4.9–4.11, n odd): A_n = 2/(A + 2n);
 //! I_1n = sin(nπ/2)/(n² − 4); c_n = −(4/π)·I_1n, the sine coefficients of
 //! sinθ·|cosθ|; b_n = A_n·c_n, the Fourier coefficient a_n per unit α1.
+//!
+//! The four single series are closed forms in divided differences of the
+//! digamma function ([`crate::special`]). With n = 2k + 1 and p = A/2,
+//! A_n = 1/(2(k + X)), n − 2 = 2(k + Z), n + 2 = 2(k + Y), where
+//! X = (A + 2)/4, Y = 3/2, Z = −1/2, so each series is a sum over k ≥ 0 of
+//! one over a product of the factors (k + X), (k + Y), (k + Z): a divided
+//! difference of ψ with those nodes. The node Z is peeled off by the
+//! recurrence D(X…Z) = (D(X…) − D(…Z))/(Z − X) (w = 1/(X − Z) = 4/(A + 4)
+//! is never large), leaving the divided differences at X and Y alone,
+//! which [`crate::special::pair_sums`] gives to full accuracy also where X
+//! meets Y, at A = 4, and a few constants at Y and Z in π² alone. The
+//! results agree with sums computed to 30 digits to 1e-15 relative over the
+//! accepted range of A (see the tests).
+//!
+//! The double series of the yaw moment has no such form; its partial sums
+//! at N, 2N, 4N, 8N terms are combined by Richardson extrapolation, each
+//! level removing one power of 1/N from the truncation error.
 
 use std::f64::consts::PI;
 
-/// Extrapolation levels of the single series (partial sums at N·2^k,
-/// k = 0..=LEVELS).
-const LEVELS: usize = 4;
+use crate::special::{alternating_pair_sum, pair_sums};
+
 /// Extrapolation levels of the double series of the yaw moment.
 const LEVELS_DOUBLE: usize = 3;
 
@@ -87,22 +95,6 @@ fn richardson(partials: &mut [f64], q: i32) -> f64 {
     partials[len - 1]
 }
 
-/// Σ_{j≥0} term(j) for terms falling off as j^−(q+1), by extrapolation.
-fn extrapolated_sum(term: impl Fn(u32) -> f64, first: usize, q: i32) -> f64 {
-    let mut partials = [0.0; LEVELS + 1];
-    let mut sum = 0.0;
-    let mut j = 0usize;
-    for (level, p) in partials.iter_mut().enumerate() {
-        let end = first << level;
-        while j < end {
-            sum += term(j as u32);
-            j += 1;
-        }
-        *p = sum;
-    }
-    richardson(&mut partials, q)
-}
-
 /// The sums of seed §4 that depend on A alone.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sums {
@@ -119,38 +111,68 @@ pub struct Sums {
     pub b_yaw: f64,
 }
 
+/// Σ_{k≥0} 1/((k + Y)²(k + Z)) = −ψ'(3/2)/2 = 2 − π²/4, from
+/// 1/(u²(u − 2)) = ¼/(u − 2) − ¼/u − ½/u² with u = k + 3/2 [-].
+const D_YYZ: f64 = 2.0 - PI * PI / 4.0;
+/// Σ_{k≥0} 1/((k + Y)²(k + Z)²) = ψ'(3/2)/2 + 2 = π²/4 [-].
+const D_YYZZ: f64 = PI * PI / 4.0;
+
 impl Sums {
     /// Evaluate every sum for aspect ratio `a` (positive, finite).
     pub fn new(a: f64) -> Sums {
-        let first = first_level(a, 64);
-        let odd = |j: u32| 2 * j + 1;
-        let s2 = s2(a);
-        let s3 = extrapolated_sum(
-            |j| odd(j) as f64 * (a_n(a, odd(j)) * i_1n(odd(j))).powi(2),
-            first,
-            4,
-        );
-        // Pairs n = 4j+1, 4j+3 make the alternating series smooth in j.
-        let sum_b = extrapolated_sum(|j| b_n(a, 4 * j + 1) + b_n(a, 4 * j + 3), first, 3);
-        let sum_b_root = extrapolated_sum(|j| sign_n(odd(j)) * b_n(a, odd(j)), first, 2);
+        let single = SingleSums::new(a);
         Sums {
-            s2,
-            s3,
-            sum_b,
-            sum_b_root,
+            s2: single.s2,
+            s3: single.s3,
+            sum_b: single.sum_b,
+            sum_b_root: single.sum_b_root,
             b_yaw: yaw_double_sum(a),
         }
     }
 }
 
-/// S2(A) = Σ A_n·I_1n² over odd n [-].
-fn s2(a: f64) -> f64 {
-    let odd = |j: u32| 2 * j + 1;
-    extrapolated_sum(
-        |j| a_n(a, odd(j)) * i_1n(odd(j)).powi(2),
-        first_level(a, 64),
-        4,
-    )
+/// The single series of [`Sums`] in closed form.
+struct SingleSums {
+    s2: f64,
+    s3: f64,
+    sum_b: f64,
+    sum_b_root: f64,
+}
+
+impl SingleSums {
+    /// With X = (A + 2)/4, Y = 3/2, w = 4/(A + 4) and the sums
+    /// D_xy = Σ 1/((k+X)(k+Y)) = ψ[X, Y], D_xyy = Σ 1/((k+X)(k+Y)²) and
+    /// D_xxyy = Σ 1/((k+X)²(k+Y)²) over k ≥ 0:
+    ///
+    /// - S2 = (1/32)·Σ 1/((k+X)(k+Y)²(k+Z)²) = (w/32)·(w·G + π²/4),
+    ///   G = D_xyy − (2 − π²/4) > 0;
+    /// - S3 = (1/32)·Σ (k+½)/((k+X)²(k+Y)²(k+Z)²)
+    ///   = w·S2 − (w(1 − w)/32)·(D_xxyy + w·G), from k + ½ = (k+Z) + 1;
+    /// - Σ sin(nπ/2)·b_n = −(1/2π)·Σ 1/((k+X)(k+Y)(k+Z)) = (w/2π)·D_xy,
+    ///   since Σ 1/((k+Y)(k+Z)) = 0 (telescoping);
+    /// - Σ b_n = −(1/2π)·Σ (−1)^k/((k+X)(k+Y)(k+Z)) = (w/2π)·(2 + E_xy),
+    ///   E_xy = Σ (−1)^k/((k+X)(k+Y)), since Σ (−1)^k/((k+Y)(k+Z)) = −2.
+    ///
+    /// Every step adds terms of one sign except S3, whose two parts differ
+    /// by a factor of about five, so no digits are lost. In terms of ψ away
+    /// from A = 4: D_xy = 4(ψ((A+2)/4) − ψ(3/2))/(A − 4).
+    fn new(a: f64) -> SingleSums {
+        let x = (a + 2.0) / 4.0;
+        let y = 1.5;
+        let w = 4.0 / (a + 4.0);
+        let d = pair_sums(x, y);
+        let g = d.xyy - D_YYZ;
+        let s2 = w / 32.0 * (w * g + D_YYZZ);
+        let s3 = w * s2 - w * (1.0 - w) / 32.0 * (d.xxyy + w * g);
+        let sum_b_root = w / (2.0 * PI) * d.xy;
+        let sum_b = w / (2.0 * PI) * (2.0 + alternating_pair_sum(x, y));
+        SingleSums {
+            s2,
+            s3,
+            sum_b,
+            sum_b_root,
+        }
+    }
 }
 
 /// B(A) = Σ_n Σ_m b_n b_m I_nm over odd n, m. The partial sums over the
@@ -186,6 +208,208 @@ fn yaw_double_sum(a: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// S2(A) = Σ A_n·I_1n² over odd n [-].
+    fn s2(a: f64) -> f64 {
+        SingleSums::new(a).s2
+    }
+
+    /// Extrapolation levels of the reference single series (partial sums at
+    /// N·2^k, k = 0..=LEVELS).
+    const LEVELS: usize = 4;
+
+    /// Σ_{j≥0} term(j) for terms falling off as j^−(q+1), by extrapolation.
+    fn extrapolated_sum(term: impl Fn(u32) -> f64, first: usize, q: i32) -> f64 {
+        let mut partials = [0.0; LEVELS + 1];
+        let mut sum = 0.0;
+        let mut j = 0usize;
+        for (level, p) in partials.iter_mut().enumerate() {
+            let end = first << level;
+            while j < end {
+                sum += term(j as u32);
+                j += 1;
+            }
+            *p = sum;
+        }
+        richardson(&mut partials, q)
+    }
+
+    /// The single series by Richardson-extrapolated partial sums of 64·2⁴
+    /// terms or more (the implementation before the closed forms), as an
+    /// independent reference: [S2, S3, Σ b_n, Σ sin(nπ/2) b_n]. The root
+    /// series starts at 8× the old first level: with the old one its terms
+    /// had not settled into their power law for A ≳ 15, leaving errors up to
+    /// 3e-10 relative near A = 60 (measured against the closed form and
+    /// 40-digit values); from 512 terms on it is good to 1e-14.
+    fn extrapolated(a: f64) -> [f64; 4] {
+        let first = first_level(a, 64);
+        let odd = |j: u32| 2 * j + 1;
+        let s2 = extrapolated_sum(|j| a_n(a, odd(j)) * i_1n(odd(j)).powi(2), first, 4);
+        let s3 = extrapolated_sum(
+            |j| odd(j) as f64 * (a_n(a, odd(j)) * i_1n(odd(j))).powi(2),
+            first,
+            4,
+        );
+        // Pairs n = 4j+1, 4j+3 make the alternating series smooth in j.
+        let sum_b = extrapolated_sum(|j| b_n(a, 4 * j + 1) + b_n(a, 4 * j + 3), first, 3);
+        let sum_b_root = extrapolated_sum(|j| sign_n(odd(j)) * b_n(a, odd(j)), 8 * first, 2);
+        [s2, s3, sum_b, sum_b_root]
+    }
+
+    /// Brute force with 2^17 terms (n < 2^18), summed from the small end:
+    /// [S2, S3, Σ b_n, Σ sin(nπ/2) b_n]. The tails of S2 and S3 (terms
+    /// ~n^−5) are below 1e-22; the tip series alternates in pairs (tail
+    /// below the last pair, ~n^−4 ≈ 1e-22); the root series (terms
+    /// −(4/π)/((n+p)(n²−4)), one sign) gets its Euler–Maclaurin tail for
+    /// the odd n ≥ N + 1, N = 2^18: ½∫_N^∞ f + f'(N)/12·(−1)… expanded in 1/N,
+    /// −(4/π)[1/(4N²) − p/(6N³)], good to 1e-20.
+    fn brute_force(a: f64) -> [f64; 4] {
+        let n_terms = 1u32 << 17;
+        let (mut s2, mut s3, mut tip, mut root) = (0.0, 0.0, 0.0, 0.0);
+        for j in (0..n_terms).rev() {
+            let n = 2 * j + 1;
+            s2 += a_n(a, n) * i_1n(n).powi(2);
+            s3 += n as f64 * (a_n(a, n) * i_1n(n)).powi(2);
+            root += sign_n(n) * b_n(a, n);
+            tip += b_n(a, n);
+        }
+        let big_n = 2.0 * n_terms as f64;
+        let p = 0.5 * a;
+        let tail = -4.0 / PI * (0.25 / (big_n * big_n) - p / (6.0 * big_n.powi(3)));
+        [s2, s3, tip, root + tail]
+    }
+
+    /// Aspect ratios for the comparisons: log-spaced over the accepted range
+    /// 0.5–100 plus the points around A = 4, where the node X of the closed
+    /// forms meets Y.
+    fn test_aspect_ratios() -> Vec<f64> {
+        let mut v: Vec<f64> = (0..=80)
+            .map(|i| 0.5 * 200f64.powf(i as f64 / 80.0))
+            .collect();
+        for d in [1e-12, 1e-8, 1e-4, 1e-2] {
+            v.push(4.0 + d);
+            v.push(4.0 - d);
+        }
+        v.extend([4.0, 0.5, 0.500_000_1, 99.999, 100.0]);
+        v
+    }
+
+    /// Closed forms vs the extrapolated and the brute-force sums. 1e-13
+    /// relative is what the two references themselves are good to (the
+    /// extrapolation's documented accuracy; the brute force has rounding
+    /// ~1e-15 and tails below 1e-18); the closed forms are good to about
+    /// 1e-15 (next test).
+    #[test]
+    fn closed_forms_match_extrapolation_and_brute_force() {
+        let names = ["S2", "S3", "Σb", "Σ sin b"];
+        for a in test_aspect_ratios() {
+            let s = SingleSums::new(a);
+            let closed = [s.s2, s.s3, s.sum_b, s.sum_b_root];
+            let ext = extrapolated(a);
+            let brute = brute_force(a);
+            for i in 0..4 {
+                let (c, e, b) = (closed[i], ext[i], brute[i]);
+                assert!(
+                    ((c - e) / e).abs() < 1e-13,
+                    "{} A={a}: {c} vs extrapolated {e}",
+                    names[i]
+                );
+                assert!(
+                    ((c - b) / b).abs() < 1e-13,
+                    "{} A={a}: {c} vs brute force {b}",
+                    names[i]
+                );
+            }
+        }
+    }
+
+    /// Values from mpmath 1.3 at 40 digits, `nsum` over the series
+    /// definitions (odd n), rounded to the nearest f64; the root series
+    /// agrees with its digamma form 2ψ[X, 3/2]/(π(A + 4)) to all 40 digits.
+    #[test]
+    fn closed_forms_match_high_precision_values() {
+        let table: [(f64, [f64; 4]); 5] = [
+            (
+                0.5,
+                [
+                    0.10172735480115117,
+                    0.0829791804151825,
+                    0.4090608969593876,
+                    0.240775457002937,
+                ],
+            ),
+            (
+                4.0,
+                [
+                    0.045442200179173275,
+                    0.017441817145353648,
+                    0.18590392524486724,
+                    0.07438919551493349,
+                ],
+            ),
+            (
+                4.000_000_01,
+                [
+                    0.04544220010917232,
+                    0.0174418170942056,
+                    0.18590392496306357,
+                    0.07438919533950507,
+                ],
+            ),
+            (
+                8.0,
+                [
+                    0.02825604144085893,
+                    0.007078364498607849,
+                    0.11627545438559171,
+                    0.035367765131532294,
+                ],
+            ),
+            (
+                100.0,
+                [
+                    0.002988778416600342,
+                    9.126764972019265e-05,
+                    0.012347059818010112,
+                    0.000811703599929391,
+                ],
+            ),
+        ];
+        for (a, want) in table {
+            let s = SingleSums::new(a);
+            let got = [s.s2, s.s3, s.sum_b, s.sum_b_root];
+            for i in 0..4 {
+                let r = ((got[i] - want[i]) / want[i]).abs();
+                assert!(
+                    r < 2e-15,
+                    "A={a}, sum {i}: {} vs {} ({r:e})",
+                    got[i],
+                    want[i]
+                );
+            }
+        }
+    }
+
+    /// Around A = 4 the closed forms are smooth: a second difference over
+    /// steps h ≫ rounding stays at the size of the curvature, so there is no
+    /// spike from cancelling poles.
+    #[test]
+    fn closed_forms_are_smooth_through_a_equal_4() {
+        let f = |a: f64| {
+            let s = SingleSums::new(a);
+            [s.s2, s.s3, s.sum_b, s.sum_b_root]
+        };
+        for h in [1e-3, 1e-5] {
+            let (m, c, p) = (f(4.0 - h), f(4.0), f(4.0 + h));
+            for i in 0..4 {
+                let second = (p[i] - 2.0 * c[i] + m[i]) / (h * h);
+                // |d²S/dA²| is below 0.02 for every sum here; rounding adds
+                // ~4e-16·|S|/h².
+                let bound = 0.02 + 4e-16 * c[i].abs() / (h * h) * 4.0;
+                assert!(second.abs() < bound, "sum {i}, h = {h}: {second}");
+            }
+        }
+    }
 
     #[test]
     fn standard_integrals_match_quadrature() {
