@@ -191,10 +191,13 @@ fn yaw_double_sum(a: f64) -> f64 {
     for j in 0..count {
         // Diagonal: I_jj = ¼[h(2j+1 ·2/2) − h(0)].
         let mut shell = 0.5 * b[j] * (h[2 * j + 1] - h[0]) * 0.5 * b[j];
-        let mut cross = 0.0;
-        for i in 0..j {
-            cross += b[i] * (h[i + j + 1] - h[j - i]);
-        }
+        // Σ_{i<j} b_i (h(i+j+1) − h(j−i)), in the order i = 0, 1, …, on
+        // slices so that the loop carries no bounds checks.
+        let cross = b[..j]
+            .iter()
+            .zip(&h[j + 1..2 * j + 1])
+            .zip(h[1..=j].iter().rev())
+            .fold(0.0, |c, ((bi, hp), hm)| c + bi * (hp - hm));
         shell += 0.5 * b[j] * cross;
         sum += shell;
         if j + 1 == first << level {
