@@ -1,7 +1,7 @@
 //! Digamma, polygamma and divided differences of digamma for real x > 0.
 //!
 //! Method (Abramowitz & Stegun 1964, ch. 6, "A&S" below): the recurrence
-//! shifts the argument up to [`ASYMPTOTIC_FROM`] or beyond, where the
+//! shifts the argument up to `ASYMPTOTIC_FROM` (16) or beyond, where the
 //! asymptotic series with Bernoulli numbers B_2 … B_16 (A&S table 23.2)
 //! takes over, good to 2e-17 relative for the orders used here, so the
 //! results are good to a few ulps (ψ itself to ~1e-15 absolute: its value
@@ -116,7 +116,7 @@ pub struct PairSums {
 
 /// [`PairSums`] for x, y > 0, any distance apart (x = y included).
 ///
-/// The terms are summed until both arguments reach [`ASYMPTOTIC_FROM`]
+/// The terms are summed until both arguments reach `ASYMPTOTIC_FROM` (16)
 /// (A&S 6.3.5 in divided-difference form); the rest, ψ[x, y], −ψ[x, y, y]
 /// and ψ[x, x, y, y] at the shifted arguments, comes from the asymptotic
 /// series A&S 6.3.18 differenced term by term: with u = 1/x, v = 1/y,
