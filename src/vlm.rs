@@ -50,10 +50,15 @@
 //! energy flux) holds to 3 % of P at 4 × 16 panels, 1.5 % at 8 × 32.
 //!
 //! Cost: [`Geometry::SmallAmplitude`] runs 4 cycles × 40 steps at 8 × 40
-//! panels in about 0.25 s natively (release) and 0.65 s in wasm (Node);
-//! [`Geometry::Exact`] needs about 15 s natively on one thread (O(steps² ·
-//! panels · spanwise) for the wake); natively, the large Biot–Savart sums
-//! are spread over the available cores.
+//! panels in about 0.25 s natively (release) and 0.65 s in wasm (Node).
+//! [`Geometry::Exact`] sums the wake over O(steps² · panels · spanwise)
+//! kernel evaluations when summed directly (`far_wake_theta = 0`); by
+//! default its older rows go through a treecode of second-order multipoles
+//! (`far_wake`, opening criterion [`VlmConfig::far_wake_theta`], with an
+//! error bound), which leaves O(steps · panels · (spanwise + log steps))
+//! and changes the loads by about 1e-4 (relative; `tests/vlm_far_wake.rs`).
+//! Natively, the large Biot–Savart sums are spread over the available
+//! cores; `cargo bench --bench vlm` gives the times.
 //!
 //! Units follow MODEL.md: lengths in the semi-span s, speeds in the flight
 //! speed v, time in s/v. Internally ρ = 1 and forces are in ρv²s²; reported
@@ -63,14 +68,15 @@
 //!
 //! Layout: [`VlmConfig`] (`config`), [`solve`] and [`Run`] (`run`) over the
 //! `steady` solution or the `unsteady` march, whose influences come from
-//! `exact` or `small_amplitude`; the numerics are in `biot_savart`, `rings`,
-//! `mesh`, `lu`, `loads` and `parallel`; the outputs in `result` and
+//! `exact` (with `far_wake`) or `small_amplitude`; the numerics are in
+//! `biot_savart`, `rings`, `mesh`, `lu`, `loads` and `parallel`; the outputs in `result` and
 //! `error`; `memory` counts what a run will allocate.
 
 mod biot_savart;
 mod config;
 mod error;
 mod exact;
+mod far_wake;
 mod loads;
 mod lu;
 mod memory;
@@ -84,8 +90,8 @@ mod steady;
 mod unsteady;
 
 pub use config::{
-    Geometry, Spacing, VlmConfig, MAX_CHORDWISE, MAX_CYCLES, MAX_PANELS, MAX_SPANWISE,
-    MAX_STEPS_PER_CYCLE,
+    Geometry, Spacing, VlmConfig, FAR_WAKE_THETA, MAX_CHORDWISE, MAX_CYCLES, MAX_PANELS,
+    MAX_SPANWISE, MAX_STEPS_PER_CYCLE,
 };
 pub use error::VlmError;
 pub use memory::{MemoryNeed, MAX_MEMORY_BYTES};

@@ -71,14 +71,32 @@ pub struct VlmConfig {
     /// steady runs the line is a quarter of the last panel behind the
     /// trailing edge instead (it carries no net vorticity there).
     pub wake_offset: f64,
+    /// Opening criterion θ of the far-wake treecode in exact geometry [-],
+    /// in [0, 0.5]; default 0.15. Rows of the wake at least ρ/θ downstream
+    /// of every point of the wing (ρ: a row's radius, about half the span)
+    /// are summed as blocks of 2^l rows, each replaced by its second-order
+    /// multipole where it is farther than ρ_block/θ from the point (see
+    /// `far_wake.rs` for the expansion and its error bound). 0 sums the
+    /// whole wake directly, as the solver did before the treecode. Ignored
+    /// in small-amplitude geometry and steady runs.
+    #[serde(default = "default_theta")]
+    pub far_wake_theta: f64,
     /// Also compute the kinetic energy left in the wake over the last cycle
     /// (an O(rings²) sum, evaluated twice; for checks only).
     pub wake_energy: bool,
 }
 
+/// Default [`VlmConfig::far_wake_theta`].
+pub const FAR_WAKE_THETA: f64 = 0.15;
+
+fn default_theta() -> f64 {
+    FAR_WAKE_THETA
+}
+
 impl Default for VlmConfig {
     /// A = 8, 8 × 40 panels, 40 steps per cycle, 4 cycles, ω = 1, cosine
-    /// spacing, exact geometry, wake offset 0.25, no energy check.
+    /// spacing, exact geometry, wake offset 0.25, far-wake θ 0.15, no energy
+    /// check.
     fn default() -> Self {
         VlmConfig {
             aspect_ratio: 8.0,
@@ -90,6 +108,7 @@ impl Default for VlmConfig {
             spacing: Spacing::Cosine,
             geometry: Geometry::Exact,
             wake_offset: 0.25,
+            far_wake_theta: FAR_WAKE_THETA,
             wake_energy: false,
         }
     }
@@ -134,6 +153,7 @@ impl VlmConfig {
         count("cycles", self.cycles, 1, MAX_CYCLES)?;
         range("omega", self.omega, 0.0, 1000.0)?;
         range("wake_offset", self.wake_offset, 0.0, 1.0)?;
+        range("far_wake_theta", self.far_wake_theta, 0.0, 0.5)?;
         let need = self.memory();
         if need.total() > MAX_MEMORY_BYTES {
             return Err(VlmError::TooLarge {

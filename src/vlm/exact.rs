@@ -3,10 +3,12 @@
 
 use super::biot_savart::Segs;
 use super::error::check;
+use super::far_wake::FarWake;
 use super::lu::Lu;
 use super::mesh::Mesh;
+use super::parallel::par_chunks;
 use super::rings::{influence, lattice_segments, self_indices};
-use super::unsteady::{wake_lattice, ForcePointVelocities};
+use super::unsteady::{wake_lattice_rows, ForcePointVelocities};
 use super::VlmError;
 use crate::kinematics::WingState;
 use glam::DVec3;
@@ -30,41 +32,51 @@ fn same_shape(a: &WingState, b: &WingState) -> bool {
 }
 
 /// State carried between the steps of an exact-geometry run.
-#[derive(Default)]
 pub(super) struct ExactRun {
     lu: Option<(Lu, WingState)>,
     wake: Segs,
     wing: Segs,
     /// The shed line of every past step, in frame C.
     pub(super) shed: Vec<Vec<DVec3>>,
+    /// The wake's rows in air coordinates, for the treecode.
+    far: FarWake,
+    /// Largest error bound of the far-wake velocities so far [v].
+    pub(super) far_bound: f64,
 }
 
 impl ExactRun {
-    /// Solves step k for `gam` (rhs holds the kinematic part on entry).
+    /// A run of `steps` time steps; `theta` > 0 keeps a far wake for the
+    /// treecode.
+    pub(super) fn new(steps: usize, theta: f64) -> ExactRun {
+        ExactRun {
+            lu: None,
+            wake: Segs::default(),
+            wing: Segs::default(),
+            shed: Vec::new(),
+            far: FarWake::with_capacity(if theta > 0.0 { steps } else { 0 }),
+            far_bound: 0.0,
+        }
+    }
+
+    /// Solves step k (time t, step dt, far-wake criterion θ) for `gam`
+    /// (rhs holds the kinematic part on entry).
     pub(super) fn step(
         &mut self,
         (nc, ns): (usize, usize),
         m: &Mesh,
         state: &WingState,
         gte: &[Vec<f64>],
-        (k, t, dt): (usize, f64, f64),
+        (k, t, dt, theta): (usize, f64, f64, f64),
         rhs: &mut [f64],
     ) -> Result<ForcePointVelocities, VlmError> {
         let n = nc * ns;
-        self.wake.clear();
-        if k > 0 {
-            let te_now = &m.pos.g[nc * (ns + 1)..];
-            let shed = &self.shed;
-            let (lines, gam) = wake_lattice(te_now, |i| &shed[i], gte, k, dt);
-            lattice_segments(&lines, &gam, ns, false, &mut self.wake);
-        }
         // Wake-induced velocities at the collocation, lead and side points.
         let pts: Vec<DVec3> = [&m.pos.coll, &m.pos.lead, &m.pos.side]
             .into_iter()
             .flatten()
             .copied()
             .collect();
-        let vw = self.wake.velocities(&pts);
+        let vw = self.wake_velocities(m, gte, (k, dt), theta, &pts);
         for (r, (v, &nv)) in rhs.iter_mut().zip(vw.iter().zip(&m.normal)) {
             *r -= v.dot(nv);
         }
@@ -86,5 +98,77 @@ impl ExactRun {
             .collect();
         self.shed.push(m.pos.g[nc * (ns + 1)..].to_vec());
         Ok((v_lead, v_side))
+    }
+
+    /// Velocities at `pts` of the wake at step k (whose rows are Γ_TE of
+    /// the earlier steps, `gte`): the rows near the wing summed directly,
+    /// as one lattice; the older rows, every one of which is at least
+    /// ρ_row/θ downstream of every point, through the treecode of
+    /// [`FarWake`] (none when θ = 0: the direct sum of the whole wake).
+    fn wake_velocities(
+        &mut self,
+        m: &Mesh,
+        gte: &[Vec<f64>],
+        (k, dt): (usize, f64),
+        theta: f64,
+        pts: &[DVec3],
+    ) -> Vec<DVec3> {
+        let nc = m.pos.g.len() / m.pos.te.len() - 1;
+        let te_now = &m.pos.g[nc * m.pos.te.len()..];
+        if k == 0 {
+            return vec![DVec3::ZERO; pts.len()];
+        }
+        if theta > 0.0 {
+            // Row k − 1 (0-based), shed now: between the current shed line
+            // and the previous one, in air coordinates.
+            let air = |line: &[DVec3], s: usize| -> Vec<DVec3> {
+                line.iter()
+                    .map(|&p| p - DVec3::X * (s as f64 * dt))
+                    .collect()
+            };
+            let front = air(te_now, k);
+            let back = air(&self.shed[k - 1], k - 1);
+            self.far.push(&front, &back, &gte[k - 1]);
+        }
+        // Far rows: the oldest `far` rows, each at least ρ_row/θ behind the
+        // points (in x alone, a lower bound of the distance).
+        let far = if theta > 0.0 {
+            let x_max = pts.iter().map(|p| p.x).fold(f64::NEG_INFINITY, f64::max);
+            let shift = k as f64 * dt;
+            (0..self.far.len())
+                .take_while(|&i| {
+                    self.far.x_min(i) + shift - x_max >= self.far.row_radius(i) / theta
+                })
+                .count()
+        } else {
+            0
+        };
+        let near = k - far;
+        let shed = &self.shed;
+        let (lines, gam) = wake_lattice_rows(te_now, |i| &shed[i], gte, (k, near), dt);
+        self.wake.clear();
+        let ns = m.pos.te.len() - 1;
+        lattice_segments(&lines, &gam, ns, false, &mut self.wake);
+        let mut v = self.wake.velocities(pts);
+        if far > 0 {
+            let shift = DVec3::X * (k as f64 * dt);
+            let fw = &self.far;
+            // Work in kernel evaluations: about 64 per block used.
+            let work = pts.len() * 64 * 2 * (usize::BITS - far.leading_zeros()) as usize * 8;
+            let res = par_chunks(pts.len(), work, |lo, hi| {
+                pts[lo..hi]
+                    .iter()
+                    .map(|&p| {
+                        let mut b = 0.0;
+                        (fw.velocity(p - shift, far, theta, &mut b), b)
+                    })
+                    .collect()
+            });
+            for (vi, (u, b)) in v.iter_mut().zip(res) {
+                *vi += u;
+                self.far_bound = self.far_bound.max(b);
+            }
+        }
+        v
     }
 }

@@ -34,6 +34,8 @@ const F64: f64 = 8.0;
 const V3: f64 = 24.0;
 const SEG: f64 = 56.0;
 const VEC: f64 = 24.0;
+/// Bytes of a far-wake multipole: 50 f64.
+const MULTIPOLE: f64 = 400.0;
 
 /// The memory a run needs at its peak, by what holds it [bytes]. Each term
 /// is an upper bound of its part (see the module notes); f64 because the
@@ -128,7 +130,10 @@ pub(super) fn need(cfg: &VlmConfig) -> MemoryNeed {
             let segs = 2.0 * lattice_segments(steps, ns) * SEG;
             let shed = steps * ((ns + 1.0) * V3 + 2.0 * VEC);
             let points = 3.0 * n * V3 * 3.0;
-            (3.0 * n * n * F64, segs + lattice + shed + points + energy)
+            (
+                3.0 * n * n * F64,
+                segs + lattice + shed + points + energy + far_wake(cfg, steps, n),
+            )
         }
     };
     MemoryNeed {
@@ -137,6 +142,21 @@ pub(super) fn need(cfg: &VlmConfig) -> MemoryNeed {
         histories,
         buffers,
     }
+}
+
+/// The far-wake treecode of an exact run (`far_wake_theta` > 0): per row,
+/// the multipoles of its spanwise blocks (2^(d+1) − 1 for a split of depth
+/// d = min(3, ⌊log2 spanwise⌋)) and its share of the blocks of rows (fewer
+/// than one per row), a `Vec` and its smallest x, all reserved for the run
+/// at its start; and the treecode's velocities at the 3N points (joined
+/// natively, so doubled).
+fn far_wake(cfg: &VlmConfig, steps: f64, n: f64) -> f64 {
+    if cfg.far_wake_theta == 0.0 {
+        return 0.0;
+    }
+    let depth = cfg.spanwise_panels.ilog2().min(3);
+    let nodes = ((2usize << depth) - 1) as f64;
+    steps * ((nodes + 1.0) * MULTIPOLE + VEC + F64) + 2.0 * 3.0 * n * (V3 + F64)
 }
 
 /// `bytes` in MiB (or GiB from 1 GiB up), for messages.

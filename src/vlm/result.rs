@@ -116,6 +116,13 @@ pub struct VlmResult {
     /// Steady runs only: induced drag of the right wing from the Trefftz
     /// plane (flat semi-infinite wake) [ρSv²].
     pub trefftz_drag: Option<f64>,
+    /// Exact geometry with the far-wake treecode (`far_wake_theta` > 0):
+    /// the largest, over the steps and the collocation, lead and side
+    /// points, of the a-priori bound on the error of the wake-induced
+    /// velocity that the treecode's multipoles make [v]; None when the
+    /// whole wake was summed directly.
+    #[serde(default)]
+    pub far_wake_error_bound: Option<f64>,
     /// With `wake_energy` (unsteady runs): the kinetic energy of the flow
     /// gained over the last cycle divided by its period, the right wing's
     /// half [ρSv³]. Energy conservation makes it equal mean power − mean

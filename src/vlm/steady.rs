@@ -78,6 +78,7 @@ pub(super) fn solve_steady(
         mean: l,
         window: (0.0, 0.0),
         trefftz_drag: Some(trefftz(te, gte, &pf.coll_s) * scale),
+        far_wake_error_bound: None,
         wake_energy_rate: None,
         strip_y,
         strip_circulation,

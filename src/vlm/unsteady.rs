@@ -21,9 +21,22 @@ pub(super) fn wake_lattice<'a>(
     k: usize,
     dt: f64,
 ) -> (Vec<DVec3>, Vec<f64>) {
+    wake_lattice_rows(te_now, shed, gte, (k, k), dt)
+}
+
+/// The first `rows` (≤ k) rows of [`wake_lattice`] at step k: lines L_0 to
+/// L_rows. Its last line closes the rings, so the rest of the wake is a
+/// closed lattice too.
+pub(super) fn wake_lattice_rows<'a>(
+    te_now: &[DVec3],
+    shed: impl Fn(usize) -> &'a [DVec3],
+    gte: &[Vec<f64>],
+    (k, rows): (usize, usize),
+    dt: f64,
+) -> (Vec<DVec3>, Vec<f64>) {
     let mut lines = te_now.to_vec();
-    let mut gam = Vec::with_capacity(k * te_now.len());
-    for m in 1..=k {
+    let mut gam = Vec::with_capacity(rows * te_now.len());
+    for m in 1..=rows.min(k) {
         let dx = DVec3::X * (m as f64 * dt);
         lines.extend(shed(k - m).iter().map(|&p| p + dx));
         gam.extend_from_slice(&gte[k - m]);
@@ -80,7 +93,14 @@ impl Unsteady {
             shed_off: vec![DVec3::X * (cfg.wake_offset * dt); ns + 1],
             scale: 0.5 * cfg.aspect_ratio,
             small,
-            exact: ExactRun::default(),
+            exact: ExactRun::new(
+                if cfg.geometry == Geometry::Exact {
+                    steps
+                } else {
+                    0
+                },
+                cfg.far_wake_theta,
+            ),
             history: VlmHistory::default(),
             gte: Vec::with_capacity(steps + 1),
             prev: [vec![], vec![]],
@@ -107,9 +127,14 @@ impl Unsteady {
         }
         let (v_lead, v_side) = match &mut self.small {
             Some(sm) => sm.step(ns, &self.gte, (k, t), gam, &mut self.wbuf)?,
-            None => self
-                .exact
-                .step((nc, ns), &m, &state, &self.gte, (k, t, dt), gam)?,
+            None => self.exact.step(
+                (nc, ns),
+                &m,
+                &state,
+                &self.gte,
+                (k, t, dt, cfg.far_wake_theta),
+                gam,
+            )?,
         };
         // ∂Γ/∂t: second-order backward difference (first order at k = 1).
         let prev = &self.prev;
@@ -160,6 +185,8 @@ impl Unsteady {
             mean,
             window: ((steps - spc) as f64 * dt, steps as f64 * dt),
             trefftz_drag: None,
+            far_wake_error_bound: (self.small.is_none() && self.exact.far_bound > 0.0)
+                .then_some(self.exact.far_bound),
             wake_energy_rate: self
                 .wake_energy
                 .then(|| (self.energy[1] - self.energy[0]) / period),
