@@ -129,7 +129,28 @@ impl Segs {
     }
 
     /// Velocity at p induced by segments lo..hi and their images.
+    ///
+    /// On x86-64 with AVX2 (detected at run time) the same loop is compiled
+    /// for 4-wide vectors: the same IEEE operations in the same order, so
+    /// the same bits as the 2-wide SSE2 baseline (no FMA contraction; tested
+    /// below). In wasm built with `+simd128` the loop uses 2-wide SIMD.
     pub(super) fn velocity_range(&self, p: DVec3, lo: usize, hi: usize) -> DVec3 {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            return unsafe { self.velocity_range_avx2(p, lo, hi) };
+        }
+        self.velocity_range_any(p, lo, hi)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn velocity_range_avx2(&self, p: DVec3, lo: usize, hi: usize) -> DVec3 {
+        self.velocity_range_any(p, lo, hi)
+    }
+
+    #[inline(always)]
+    fn velocity_range_any(&self, p: DVec3, lo: usize, hi: usize) -> DVec3 {
         let hi = hi.min(self.g.len());
         let lo = lo.min(hi);
         let (ax, ay, az) = (&self.ax[lo..hi], &self.ay[lo..hi], &self.az[lo..hi]);
@@ -168,8 +189,25 @@ impl Segs {
         DVec3::from_array(v)
     }
 
-    /// out[k] = n·(velocity at p of unit segment k and its image).
+    /// out[k] = n·(velocity at p of unit segment k and its image); AVX2
+    /// as [`Segs::velocity_range`].
     pub(super) fn unit_normals(&self, p: DVec3, nrm: DVec3, out: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            return unsafe { self.unit_normals_avx2(p, nrm, out) };
+        }
+        self.unit_normals_any(p, nrm, out)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn unit_normals_avx2(&self, p: DVec3, nrm: DVec3, out: &mut [f64]) {
+        self.unit_normals_any(p, nrm, out)
+    }
+
+    #[inline(always)]
+    fn unit_normals_any(&self, p: DVec3, nrm: DVec3, out: &mut [f64]) {
         let n = self.g.len().min(out.len());
         let (ax, ay, az) = (&self.ax[..n], &self.ay[..n], &self.az[..n]);
         let (dx, dy, dz) = (&self.dx[..n], &self.dy[..n], &self.dz[..n]);
@@ -191,6 +229,35 @@ pub(super) fn leg_pair(p: DVec3, a: DVec3) -> DVec3 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn vector_widths_give_the_same_bits() {
+        let mut segs = Segs::default();
+        for k in 0..150 {
+            let a = DVec3::new(
+                0.1 * k as f64,
+                (0.37 * k as f64).sin(),
+                0.05 * (k % 7) as f64,
+            );
+            let d = DVec3::new(0.02, 0.1 + 0.01 * (k % 5) as f64, -0.01);
+            segs.push(a, a + d, 1.0 + 0.1 * (k as f64).cos());
+        }
+        let p = DVec3::new(0.7, 0.3, 0.02);
+        let nrm = DVec3::new(0.1, 0.05, 1.0).normalize();
+        let base = segs.velocity_range_any(p, 3, 140);
+        let mut a = vec![0.0; 150];
+        segs.unit_normals_any(p, nrm, &mut a);
+        let mut b = vec![0.0; 150];
+        segs.unit_normals(p, nrm, &mut b);
+        assert_eq!(
+            base.to_array().map(f64::to_bits),
+            segs.velocity_range(p, 3, 140).to_array().map(f64::to_bits)
+        );
+        assert_eq!(
+            a.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+            b.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+        );
+    }
 
     #[test]
     fn segment_kernel_matches_infinite_line_and_vanishes_on_its_line() {

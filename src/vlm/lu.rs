@@ -9,7 +9,25 @@ pub(super) struct Lu {
 }
 
 impl Lu {
-    pub(super) fn factor(mut a: Vec<f64>, n: usize, t: f64) -> Result<Lu, VlmError> {
+    /// Factors the n × n row-major `a`; on x86-64 with AVX2 (detected at run
+    /// time) the same loops in 4-wide vectors, with the same bits (no FMA).
+    pub(super) fn factor(a: Vec<f64>, n: usize, t: f64) -> Result<Lu, VlmError> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            return unsafe { Self::factor_avx2(a, n, t) };
+        }
+        Self::factor_any(a, n, t)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn factor_avx2(a: Vec<f64>, n: usize, t: f64) -> Result<Lu, VlmError> {
+        Self::factor_any(a, n, t)
+    }
+
+    #[inline(always)]
+    fn factor_any(mut a: Vec<f64>, n: usize, t: f64) -> Result<Lu, VlmError> {
         let mut piv = vec![0; n];
         for k in 0..n {
             let (mut p, mut big) = (k, 0.0);
@@ -74,5 +92,23 @@ mod tests {
             assert!((x - e).abs() < 1e-14);
         }
         assert!(Lu::factor(vec![1.0, 2.0, 2.0, 4.0], 2, 0.0).is_err());
+    }
+
+    #[test]
+    fn vector_widths_give_the_same_bits() {
+        let n = 37;
+        let a: Vec<f64> = (0..n * n)
+            .map(|k| {
+                ((k * 7919) % 101) as f64 / 50.0 - 1.0 + if k % (n + 1) == 0 { 5.0 } else { 0.0 }
+            })
+            .collect();
+        let x = Lu::factor(a.clone(), n, 0.0).unwrap();
+        let y = Lu::factor_any(a, n, 0.0).unwrap();
+        assert_eq!(x.piv, y.piv);
+        assert!(x
+            .a
+            .iter()
+            .zip(&y.a)
+            .all(|(p, q)| p.to_bits() == q.to_bits()));
     }
 }
