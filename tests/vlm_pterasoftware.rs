@@ -1,0 +1,78 @@
+//! flapline's exact-geometry VLM on the PteraSoftware case of
+//! tests/validation/pterasoftware_case.md, against PteraSoftware 5.1.0's
+//! means (tests/validation/pterasoftware_case.csv).
+//!
+//! Tolerances (the case file says why): C_L and C_P within 2 %, C_T within
+//! 5 %. Measured: −0.97 %, +1.99 % and −0.87 %. Heavy (about 1 s in
+//! release, tens of seconds in the debug profile): runs in release builds
+//! or with VLM_HEAVY set.
+
+mod common;
+
+use common::heavy;
+use flapline::kinematics::WingState;
+use flapline::vlm::{solve, Geometry, VlmConfig};
+
+/// (quantity, PteraSoftware's value) from the stored CSV.
+fn reference() -> Vec<(String, f64)> {
+    let text = include_str!("validation/pterasoftware_case.csv");
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("quantity,pterasoftware,flapline_measured,unit,note")
+    );
+    lines
+        .map(|l| {
+            let f: Vec<&str> = l.splitn(5, ',').collect();
+            (f[0].to_string(), f[1].parse().expect("a number"))
+        })
+        .collect()
+}
+
+#[test]
+fn exact_lattice_agrees_with_pterasoftware() {
+    if !heavy() {
+        println!("skipped: set VLM_HEAVY=1");
+        return;
+    }
+    let (phi, omega, tau) = (20f64.to_radians(), 0.5, 4f64.to_radians());
+    let cfg = VlmConfig {
+        aspect_ratio: 8.0,
+        chordwise_panels: 6,
+        spanwise_panels: 33,
+        steps_per_cycle: 40,
+        cycles: 4,
+        omega,
+        geometry: Geometry::Exact,
+        ..Default::default()
+    };
+    let flap = move |t: f64| {
+        let s = WingState {
+            pitch: tau,
+            flap_angle: phi * (omega * t).cos(),
+            ..Default::default()
+        };
+        (s, 0.0)
+    };
+    let m = solve(&cfg, &flap).expect("runs").mean;
+    // Both wings, ½ρv² and the area of both: twice flapline's one-wing
+    // loads in ρSv² (MODEL.md, "Units").
+    let ours = |q: &str| match q {
+        "CL" => 2.0 * m.lift,
+        "CT" => 2.0 * m.thrust,
+        "CP" => 2.0 * m.power,
+        other => panic!("unknown quantity {other}"),
+    };
+    let rows = reference();
+    assert_eq!(rows.len(), 3);
+    for (q, ptera) in rows {
+        let tol = if q == "CT" { 0.05 } else { 0.02 };
+        let d = ours(&q) / ptera - 1.0;
+        assert!(
+            d.abs() <= tol,
+            "{q}: flapline {} vs PteraSoftware {ptera} ({:+.2} %)",
+            ours(&q),
+            100.0 * d
+        );
+    }
+}
