@@ -417,6 +417,19 @@ spec!(
     ""
 );
 
+// The dimensionless `wingbeat` and `vlmWingbeat` inputs (not in ALL, which
+// lists the bird-level API).
+spec!(
+    MEAN_PITCH,
+    "meanPitch",
+    "body pitch τ, the flap axis pitched with the body",
+    "rad",
+    -ANGLE,
+    ANGLE,
+    Number(0.0),
+    "seed §3 (τ, rotation C → L); PteraSoftware's operating-point angle of attack"
+);
+
 /// Every input of the bird-level API, in the order the page shows them.
 pub const ALL: [FieldSpec; 34] = [
     MASS,

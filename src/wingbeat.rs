@@ -140,7 +140,8 @@ pub struct Kinematics {
     pub root_twist: Signal,
     /// Twist gradient α_g1(t) [rad per semi-span].
     pub twist_gradient: Signal,
-    /// Body pitch τ(t) about its mean, positive nose up [rad].
+    /// Body pitch τ(t) relative to the flight path, positive nose up: its
+    /// mean (zero in [`Wingbeat::kinematics`]) and its oscillation [rad].
     pub pitch: Signal,
     /// Flap angle ϕ(t), positive tip down [rad].
     pub flap_angle: Signal,
@@ -267,7 +268,19 @@ impl Wingbeat {
         Ok(())
     }
 
-    /// The kinematics with the body held fixed (tethered flight).
+    /// The kinematics with the body held fixed at the pitch `mean_pitch`
+    /// τ [rad], positive nose up: the flap axis pitched with the body (seed
+    /// §3). In the closed form τ adds to the root twist (α0 = α_g0 + τ − h');
+    /// in exact geometry it also tilts the flap axis.
+    pub fn kinematics_pitched(&self, mean_pitch: f64) -> Kinematics {
+        Kinematics {
+            pitch: Signal::constant(mean_pitch),
+            ..self.kinematics()
+        }
+    }
+
+    /// The kinematics with the body held fixed (tethered flight), at zero
+    /// pitch.
     pub fn kinematics(&self) -> Kinematics {
         let w = self.omega;
         let flap_angle = Signal::first(self.mean_flap_angle, self.flap_amplitude, 0.0);

@@ -238,7 +238,7 @@ impl VlmRun {
         let (lattice, rest) = tree.split_keys(&VLM_KEYS);
         let opts: VlmOptions = from_tree(what, lattice)?;
         let i: WingbeatInput = from_tree(what, rest)?;
-        let (wing, beat) = i.core()?;
+        let (wing, beat, kin) = i.core()?;
         if beat.omega <= 0.0 {
             return Err(Fail::new(
                 "range",
@@ -249,7 +249,6 @@ impl VlmRun {
             .into_js());
         }
         let config = config(wing.aspect_ratio(), beat.omega, &opts)?;
-        let kin = beat.kinematics();
         let cycle = wingbeat::analyse(&wing, &kin);
         let run = vlm::Run::new(&config, Box::new(move |t: f64| (kin.state_at(t), 0.0)))
             .map_err(vlm_err)?;
@@ -296,10 +295,12 @@ impl VlmRun {
     /// The closed form against the finished run.
     fn compare(&self, run: &VlmResult) -> Result<Comparison, JsError> {
         let cycle = &self.cycle;
-        // The same wing without flapping, at the mean angles.
+        // The same wing without flapping, at the mean angles and pitch.
+        let pitch = self.kin.pitch.mean;
         let mean_state = WingState {
-            root_twist: cycle.mean_alpha.0,
+            root_twist: cycle.mean_alpha.0 - pitch,
             twist_gradient: cycle.mean_alpha.1,
+            pitch,
             ..Default::default()
         };
         let steady_cfg = VlmConfig {

@@ -7,6 +7,7 @@ use wasm_bindgen::prelude::*;
 use super::wing::WingLoadsOutput;
 use super::{from_js, js_err, to_js, whole_number};
 use crate::lifting_line::Wing;
+use crate::wingbeat::Kinematics;
 
 #[wasm_bindgen(typescript_custom_section)]
 const TS_WINGBEAT: &str = r#"
@@ -22,6 +23,8 @@ export interface WingbeatInput {
   twistRatio?: number;
   /** Mean root twist ᾱ_g0 [rad]. Default 0. */
   meanRootTwist?: number;
+  /** Body pitch τ, positive nose up, with the flap axis pitched with the body (PteraSoftware's angle of attack) [rad]; −π/2 to π/2. Default 0. In the closed form it adds to the root twist (α0 = α_g0 + τ − h'); in exact geometry it also tilts the flap axis. */
+  meanPitch?: number;
   /** Mean twist gradient ᾱ_g1 [rad per semi-span]. Default 0. */
   meanTwistGradient?: number;
   /** Mean flap angle ϕ̄, positive tip down [rad]. Default 0. */
@@ -78,6 +81,8 @@ pub(super) struct WingbeatInput {
     #[serde(default)]
     mean_root_twist: f64,
     #[serde(default)]
+    mean_pitch: f64,
+    #[serde(default)]
     mean_twist_gradient: f64,
     #[serde(default)]
     mean_flap_angle: f64,
@@ -91,8 +96,8 @@ pub(super) struct WingbeatInput {
 }
 
 impl WingbeatInput {
-    /// The validated wing and wingbeat.
-    pub(super) fn core(&self) -> Result<(Wing, crate::wingbeat::Wingbeat), JsError> {
+    /// The validated wing, wingbeat and its kinematics (at `meanPitch`).
+    pub(super) fn core(&self) -> Result<(Wing, crate::wingbeat::Wingbeat, Kinematics), JsError> {
         let wing = Wing::new(self.aspect_ratio).map_err(js_err)?;
         let beat = crate::wingbeat::Wingbeat {
             omega: self.omega,
@@ -106,7 +111,10 @@ impl WingbeatInput {
             sweep_phase: self.sweep_phase,
         };
         beat.validate().map_err(js_err)?;
-        Ok((wing, beat))
+        let pitch = crate::spec::MEAN_PITCH
+            .check(self.mean_pitch)
+            .map_err(js_err)?;
+        Ok((wing, beat, beat.kinematics_pitched(pitch)))
     }
 }
 
@@ -138,8 +146,7 @@ pub fn wingbeat(
 ) -> Result<JsValue, JsError> {
     let i: WingbeatInput = from_js("wingbeat(input)", input)?;
     let samples = whole_number("samples", i.samples.unwrap_or(64.0), 2.0, 10000.0)?;
-    let (wing, beat) = i.core()?;
-    let kin = beat.kinematics();
+    let (wing, _, kin) = i.core()?;
     let c = crate::wingbeat::analyse(&wing, &kin);
     let h = crate::wingbeat::history(&wing, &kin, samples);
     let warnings = crate::wingbeat::validity_warnings(&wing, &kin, &c).texts();
