@@ -10,7 +10,7 @@ if [ ! -x "$opt" ]; then
 fi
 if [ -x "$opt" ]; then
   before=$(stat -c %s "$f")
-  "$opt" -O3 --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals "$f" -o "$f.opt" && mv "$f.opt" "$f"
+  "$opt" -O3 --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals "$f" -o "$f.opt" && mv "$f.opt" "$f"
   echo "wasm-opt: $before -> $(stat -c %s "$f") bytes"
 else
   echo "wasm-opt: not available, wasm left as built" >&2

@@ -14,7 +14,9 @@ test("a run needing more than 512 MiB is refused with its need and the limit", (
     [{ ...beat, ...wide, stepsPerCycle: 110 }, /needs 5\d\d\.\d MiB of memory/],
     // The largest lattice at the default steps: 1.84 GiB.
     [{ ...beat, chordwisePanels: 16, spanwisePanels: 200 }, /needs 1\.84 GiB of memory/],
-    [{ ...beat, chordwisePanels: 16, spanwisePanels: 200, geometry: "exact", stepsPerCycle: 400, cycles: 20 }, /needs 721\.3 MiB of memory/],
+    // Exact geometry at 8000 steps: 721.3 MiB for the direct wake sum, plus
+    // 49.7 MiB for the far-wake treecode's multipoles (16 per wake row).
+    [{ ...beat, chordwisePanels: 16, spanwisePanels: 200, geometry: "exact", stepsPerCycle: 400, cycles: 20 }, /needs 771\.0 MiB of memory/],
   ]) {
     for (const f of [() => new VlmRun(input), () => vlmWingbeat(input)]) {
       assert.throws(f, (e) => e instanceof Error && need.test(e.message) && /\(influence matrices .*, wake .*\), which exceeds the limit of 512\.0 MiB/.test(e.message), JSON.stringify(input));
