@@ -50,4 +50,13 @@ if (fl.vlmWingbeat) {
   run.advance(40);
   report("VLM step with a 160- to 200-step wake", (performance.now() - t) / 40 / 1000);
   run.free();
+  // The PteraSoftware case (tests/validation/pterasoftware_case.md) in
+  // exact geometry, once (a few seconds); includes vlmWingbeat's steady
+  // glide run and closed form.
+  const ptera = { aspectRatio: 8, omega: 0.5, flapAmplitude: (20 * Math.PI) / 180, meanPitch: (4 * Math.PI) / 180, chordwisePanels: 6, spanwisePanels: 33, stepsPerCycle: 40, cycles: 4, geometry: "exact" };
+  const t0 = performance.now();
+  const r = fl.vlmWingbeat(ptera);
+  const s = (performance.now() - t0) / 1000;
+  report("vlmWingbeat PteraSoftware case, exact (once)", s);
+  console.log(`wasm    PteraSoftware case: C_L ${(2 * r.vlm.lift).toFixed(5)}, ${(65.7 / s).toFixed(0)} x PteraSoftware 5.1.0 (65.7 s, this machine, 2026-12-16)`);
 }

@@ -1,8 +1,11 @@
-//! VLM benchmark: the 4-cycle, 40-step, 8 × 40-panel case in both geometry
-//! treatments, and for the small-amplitude one the longest single step of
-//! a stepped [`Run`] (what a progress-reporting caller waits at most), and
-//! the time per step once the wake is 160 to 200 steps long. Run by
-//! `make bench` (`cargo bench --bench vlm`).
+//! VLM benchmark: the PteraSoftware case of
+//! tests/validation/pterasoftware_case.md in exact geometry (treecode and
+//! direct wake sum, against PteraSoftware's time); the 4-cycle, 40-step,
+//! 8 × 40-panel case in both geometry treatments, and for the
+//! small-amplitude one the longest single step of a stepped [`Run`] (what a
+//! progress-reporting caller waits at most), and the time per step once the
+//! wake is 160 to 200 steps long. Run by `make bench` (`cargo bench --bench
+//! vlm`).
 #![allow(dead_code)] // `main` is unused while cargo builds this with the test harness
 
 use flapline::kinematics::WingState;
@@ -18,7 +21,63 @@ fn flap(t: f64) -> (WingState, f64) {
     (s, 0.0)
 }
 
+/// PteraSoftware 5.1.0 on the case, measured on this machine on 2026-12-16
+/// (issue #11) [s].
+const PTERASOFTWARE_S: f64 = 65.7;
+/// The same, re-run in the session of 2026-12-16 that added the treecode,
+/// while two other builds shared the two cores (so slower) [s].
+const PTERASOFTWARE_RERUN_S: f64 = 100.0;
+
+/// The PteraSoftware case: A = 8, Φ = 20°, ω = 0.5, τ = 4°, 6 × 33 panels,
+/// 40 steps per cycle, 4 cycles, exact geometry; best of `repeats` [s].
+fn pterasoftware_case(far_wake_theta: f64, repeats: usize) -> f64 {
+    let (phi, omega, tau) = (20f64.to_radians(), 0.5, 4f64.to_radians());
+    let cfg = VlmConfig {
+        aspect_ratio: 8.0,
+        chordwise_panels: 6,
+        spanwise_panels: 33,
+        steps_per_cycle: 40,
+        cycles: 4,
+        omega,
+        geometry: Geometry::Exact,
+        far_wake_theta,
+        ..Default::default()
+    };
+    let m = move |t: f64| {
+        let s = WingState {
+            pitch: tau,
+            flap_angle: phi * (omega * t).cos(),
+            ..Default::default()
+        };
+        (s, 0.0)
+    };
+    let mut best = f64::INFINITY;
+    for _ in 0..repeats {
+        let start = Instant::now();
+        match solve(&cfg, &m) {
+            Ok(_) => best = best.min(start.elapsed().as_secs_f64()),
+            Err(e) => println!("vlm PteraSoftware case: {e}"),
+        }
+    }
+    best
+}
+
 fn main() {
+    let tree = pterasoftware_case(flapline::vlm::FAR_WAKE_THETA, 3);
+    let direct = pterasoftware_case(0.0, 1);
+    println!(
+        "vlm PteraSoftware case (exact, 6 × 33, 161 steps): treecode θ = {} {tree:.3} s (best of 3), \
+         direct wake sum {direct:.3} s: {:.1} × the direct sum",
+        flapline::vlm::FAR_WAKE_THETA,
+        direct / tree
+    );
+    println!(
+        "vlm PteraSoftware case: {:.0} × PteraSoftware 5.1.0 (65.7 s, measured on this machine \
+         2026-12-16); {:.0} × its re-run in this session on a loaded machine ({:.0} s)",
+        PTERASOFTWARE_S / tree,
+        PTERASOFTWARE_RERUN_S / tree,
+        PTERASOFTWARE_RERUN_S
+    );
     // The small-amplitude run is repeated and the fastest reported, to
     // filter out a loaded machine; the exact run once.
     for (geometry, repeats) in [(Geometry::SmallAmplitude, 5), (Geometry::Exact, 1)] {
