@@ -4,8 +4,8 @@
 //!
 //! Tolerances (the case file says why): C_L and C_P within 2 %, C_T within
 //! 5 %. Measured: −0.97 %, +1.99 % and −0.87 %. Heavy (about 1 s in
-//! release, tens of seconds in the debug profile): runs in release builds
-//! or with VLM_HEAVY set.
+//! release, 4 s in the test profile): runs in release builds or with
+//! VLM_HEAVY set.
 
 mod common;
 

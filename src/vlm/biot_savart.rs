@@ -109,17 +109,22 @@ impl Segs {
 
     /// Velocities at many points, segments in cache-sized blocks.
     pub(super) fn velocities(&self, pts: &[DVec3]) -> Vec<DVec3> {
+        par_chunks(pts.len(), pts.len() * self.g.len(), |lo, hi| {
+            self.velocities_here(&pts[lo..hi])
+        })
+    }
+
+    /// [`Segs::velocities`] on the calling thread.
+    pub(super) fn velocities_here(&self, pts: &[DVec3]) -> Vec<DVec3> {
         const SB: usize = 512;
         let n = self.g.len();
-        par_chunks(pts.len(), pts.len() * n, |lo, hi| {
-            let mut out = vec![DVec3::ZERO; hi - lo];
-            for c in (0..n).step_by(SB) {
-                for (o, &p) in out.iter_mut().zip(&pts[lo..hi]) {
-                    *o += self.velocity_range(p, c, c + SB);
-                }
+        let mut out = vec![DVec3::ZERO; pts.len()];
+        for c in (0..n).step_by(SB) {
+            for (o, &p) in out.iter_mut().zip(pts) {
+                *o += self.velocity_range(p, c, c + SB);
             }
-            out
-        })
+        }
+        out
     }
 
     /// Velocity at p induced by all segments but `skip` (the segment p is

@@ -149,26 +149,32 @@ impl ExactRun {
         self.wake.clear();
         let ns = m.pos.te.len() - 1;
         lattice_segments(&lines, &gam, ns, false, &mut self.wake);
-        let mut v = self.wake.velocities(pts);
-        if far > 0 {
-            let shift = DVec3::X * (k as f64 * dt);
-            let fw = &self.far;
-            // Work in kernel evaluations: about 64 per block used.
-            let work = pts.len() * 64 * 2 * (usize::BITS - far.leading_zeros()) as usize * 8;
-            let res = par_chunks(pts.len(), work, |lo, hi| {
-                pts[lo..hi]
-                    .iter()
-                    .map(|&p| {
-                        let mut b = 0.0;
-                        (fw.velocity(p - shift, far, theta, &mut b), b)
-                    })
-                    .collect()
-            });
-            for (vi, (u, b)) in v.iter_mut().zip(res) {
-                *vi += u;
-                self.far_bound = self.far_bound.max(b);
+        // Near rows and far rows at each point, the points spread over
+        // threads natively. Work in kernel evaluations: two per segment
+        // (the image), about 64 per block used of the treecode.
+        let shift = DVec3::X * (k as f64 * dt);
+        let (fw, near_segs) = (&self.far, &self.wake);
+        let levels = (usize::BITS - far.leading_zeros()) as usize;
+        let work = pts.len() * (2 * near_segs.g.len() + 64 * 2 * 8 * levels);
+        let res = par_chunks(pts.len(), work, |lo, hi| {
+            let mut v = near_segs.velocities_here(&pts[lo..hi]);
+            let mut bound = 0.0f64;
+            if far > 0 {
+                for (vi, &p) in v.iter_mut().zip(&pts[lo..hi]) {
+                    let mut b = 0.0;
+                    *vi += fw.velocity(p - shift, far, theta, &mut b);
+                    bound = bound.max(b);
+                }
             }
-        }
+            v.into_iter().map(|u| (u, bound)).collect()
+        });
+        let v: Vec<DVec3> = res
+            .into_iter()
+            .map(|(u, b)| {
+                self.far_bound = self.far_bound.max(b);
+                u
+            })
+            .collect();
         v
     }
 }
