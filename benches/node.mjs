@@ -64,6 +64,14 @@ const t = performance.now();
 run.advance(40);
 report("VLM step with a 160- to 200-step wake", (performance.now() - t) / 40 / 1000);
 run.free();
+// The PteraSoftware case (tests/validation/pterasoftware_case.md) in exact
+// geometry, once (a few seconds); includes vlmWingbeat's steady glide run
+// and closed form.
+const ptera = { aspectRatio: 8, omega: 0.5, flapAmplitude: (20 * Math.PI) / 180, meanPitch: (4 * Math.PI) / 180, chordwisePanels: 6, spanwisePanels: 33, stepsPerCycle: 40, cycles: 4, geometry: "exact" };
+const t0 = performance.now();
+const pr = fl.vlmWingbeat(ptera);
+report("vlmWingbeat PteraSoftware case, exact (once)", (performance.now() - t0) / 1000);
+console.log(`wasm    PteraSoftware case: C_L ${(2 * pr.vlm.lift).toFixed(5)} (PteraSoftware 0.32105)`);
 
 // afpt in this run, where R and afpt's sources are here (AFPT_SRC: the
 // folder of afpt's .R files, not part of this repository); else the figure
@@ -90,3 +98,4 @@ ratio("afpt computeFlappingPower / flightPerformance, 100 speeds, jackdaw", afpt
 ratio("afpt computeFlappingPower / flightPerformance, 1000 speeds, jackdaw", afpt["1000"].s / times["flightPerformance, 1000 speeds (jackdaw)"], `afpt ${afpt["1000"].how}; goal ≥ 2e4`);
 ratio("flightPerformance 1000 speeds / goal 0.5 ms", times["flightPerformance, 1000 speeds + envelope"] / 5e-4, "goal ≤ 1");
 ratio("flightPerformance 1000 speeds, free / tethered", times["flightPerformance, 1000 speeds, free flight"] / times["flightPerformance, 1000 speeds + envelope"], "goal ≤ 4");
+ratio("PteraSoftware 5.1.0 / vlmWingbeat, PteraSoftware case, exact", 65.7 / times["vlmWingbeat PteraSoftware case, exact (once)"], "PteraSoftware's 65.7 s recorded on this machine 2026-12-16; goal ≥ 50 natively, see cargo bench --bench vlm");
