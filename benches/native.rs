@@ -81,16 +81,39 @@ fn main() {
         ..Default::default()
     };
     let f = Flight::new(pigeon(), stroke, 1.225, Mode::Tethered).unwrap();
-    report(
-        "flightPerformance, 1000 speeds + envelope",
+    let speeds: Vec<f64> = (0..1000).map(|k| 4.0 + 21.0 * k as f64 / 999.0).collect();
+    // The core of flightPerformance: trims and climbs along the grid, and
+    // the envelope (without the JS conversion and the real-bird parts).
+    let curve = |f: &Flight| {
         time(|| {
-            for k in 0..1000 {
-                let v = 4.0 + 21.0 * k as f64 / 999.0;
+            for &v in &speeds {
                 black_box(f.trim(v, 0.0).ok());
-                black_box(f.climb(v));
             }
+            black_box(f.climbs(&speeds));
             black_box(f.envelope());
-        }),
+        })
+    };
+    let tethered = curve(&f);
+    report("flightPerformance, 1000 speeds + envelope", tethered);
+    let free = curve(&f.with_mode(Mode::Free));
+    report("the same in free flight", free);
+    let cold = time(|| {
+        for &v in &speeds {
+            black_box(f.climb(v));
+        }
+    });
+    let warm = time(|| {
+        black_box(f.climbs(&speeds));
+    });
+    report("1000 climbs, each from scratch (Flight::climb)", cold);
+    report("1000 climbs along the grid (Flight::climbs)", warm);
+    println!(
+        "ratio   climbs from scratch / along the grid {:>26.2}",
+        cold / warm
+    );
+    println!(
+        "ratio   free / tethered flightPerformance core {:>24.2}",
+        free / tethered
     );
     report(
         "twistStudy, 50 twist ratios (envelopes)",
