@@ -108,13 +108,21 @@ impl Flight {
             }
         };
         let (x_lo, x_hi) = (-GAMMA_MAX.sin(), GAMMA_MAX.sin());
-        // The glide: need = 0, below which no flapping is needed.
-        let x_glide = if need(x_lo).0 >= 0.0 {
+        // The glide: need = 0, below which no flapping is needed. Whether
+        // there is one at all (need < 0 in the steepest dive) is checked
+        // only where the last speed of a grid had none: where there is
+        // none, Newton's method closes on the dive limit x_lo anyway (each
+        // trial has need > 0 and moves the bracket's top down).
+        let had_glide = start.glide.last.is_some_and(|(_, x)| x > x_lo);
+        // The last evaluation of need, at the root to within the tolerance.
+        let last = std::cell::Cell::new(None);
+        let x_glide = if !had_glide && need(x_lo).0 >= 0.0 {
             x_lo
         } else {
             solve::newton(
                 |x| {
                     let n = need(x);
+                    last.set(Some(n));
                     (n.0, n.1)
                 },
                 x_lo,
@@ -128,7 +136,8 @@ impl Flight {
         let omega = self.omega(v);
         let need_amplitude = ct * (wingbeat::FLAP_AMPLITUDE_MAX * omega).powi(2);
         let amplitude = |n: Need| (n.0 - need_amplitude, n.1);
-        let (n_glide, n_hi) = (need(x_glide), need(x_hi));
+        let n_glide = last.get().unwrap_or_else(|| need(x_glide));
+        let n_hi = need(x_hi);
         let mut best = (x_hi, Limit::Angle);
         // One limit: None if it already binds at the glide (no climb at
         // all), else its root into `best` where it binds first.

@@ -37,7 +37,7 @@ pub use climb::{Climb, Limit};
 pub use economy::{Cost, Flyable};
 pub use envelope::{BestClimb, Envelope, LimitedSpeed};
 pub use range::{Range, RangePoint};
-pub use trim::{trim_warnings, NoTrim, Trim};
+pub use trim::{add_trim_warnings, trim_warnings, NoTrim, Trim};
 
 use crate::error::Error;
 use crate::free_flight::Body;

@@ -222,11 +222,18 @@ impl Flight {
 
 /// Validity and limit warnings for one trimmed state.
 pub fn trim_warnings(flight: &Flight, t: &Trim) -> Warnings {
+    let mut w = Warnings::default();
+    add_trim_warnings(flight, t, &mut w);
+    w
+}
+
+/// [`trim_warnings`] appended to `w` (so that a loop over many speeds can
+/// reuse one buffer).
+pub fn add_trim_warnings(flight: &Flight, t: &Trim, w: &mut Warnings) {
     let (cmax, pa) = (
         flight.bird().max_lift_coefficient,
         flight.bird().power_available_w,
     );
-    let mut w = Warnings::default();
     w.aspect_ratio(flight.wing().aspect_ratio())
         .omega(t.omega)
         .small_angles(&[
@@ -248,7 +255,6 @@ pub fn trim_warnings(flight: &Flight, t: &Trim) -> Warnings {
         let st = flight.stability(t);
         w.when(st.unstable(), Warning::Unstable(st.growth_per_beat));
     }
-    w
 }
 
 #[cfg(test)]

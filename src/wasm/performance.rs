@@ -11,7 +11,7 @@ use super::{from_js, js_err, to_js, whole_number};
 use crate::error::check;
 use crate::flight::{self, Cost, Envelope, Flight, Limit, LimitedSpeed};
 use crate::spec;
-use crate::validity::Warning;
+use crate::validity::{Warning, Warnings};
 
 /// Speeds of the automatic grid.
 const AUTO_SPEEDS: usize = 200;
@@ -283,6 +283,7 @@ impl Curves {
         };
         let (pa, cmax) = (f.bird().power_available_w, f.bird().max_lift_coefficient);
         let climbs = f.climbs(speeds);
+        let mut scratch = Warnings::default();
         for (&v, climb) in speeds.iter().zip(&climbs) {
             let t = f.trim(v, 0.0).ok();
             let chem = t.map(|t| f.chemical_power(t.power_required));
@@ -298,7 +299,8 @@ impl Curves {
                 .push(t.is_some_and(|t| t.power_required <= pa && t.max_section_lift <= cmax));
             c.climb_rate.push(climb.map(|c| c.rate));
             if let Some(t) = t {
-                ranges.add(v, flight::trim_warnings(f, &t).0);
+                flight::add_trim_warnings(f, &t, &mut scratch);
+                ranges.add(v, scratch.0.drain(..));
             }
         }
         c
@@ -312,7 +314,7 @@ pub(super) struct WarningRanges(Vec<(Warning, f64, f64)>);
 
 impl WarningRanges {
     /// Record the warnings at one speed [m/s].
-    pub(super) fn add(&mut self, speed: f64, warnings: Vec<Warning>) {
+    pub(super) fn add(&mut self, speed: f64, warnings: impl IntoIterator<Item = Warning>) {
         for w in warnings {
             match self.0.iter_mut().find(|e| e.0.kind() == w.kind()) {
                 Some(e) => {
