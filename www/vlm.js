@@ -94,7 +94,7 @@ export function makeVlm() {
       cost.textContent =
         `${lat.chordwisePanels} × ${lat.spanwisePanels} = ${lat.chordwisePanels * lat.spanwisePanels} panels per wing, ${steps} time steps; ` +
         `the means are over the last cycle` +
-        (lat.geometry === "exact" ? ". The exact geometry is slow (tens of seconds at the default lattice)." : ".");
+        (lat.geometry === "exact" ? ". The exact geometry takes several seconds at the default lattice (about 7 s in Node on the project's machine)." : ".");
     } else cost.textContent = "";
     if (!job) run.disabled = !lat || !c || !!c.error;
     if (c?.error) $("#vlm-case").textContent = `Nothing to check: ${c.error}`;

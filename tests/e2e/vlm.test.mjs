@@ -89,9 +89,10 @@ test("a coarse VLM check runs in a worker: progress, a table of finite means wit
 test("cancel stops a long VLM run; the page keeps responding while it runs", async () => {
   const { page, log } = await openPage(env.chrome.context, env.server);
   try {
-    // The exact geometry at the default lattice takes tens of seconds.
-    await setLattice(page, { nc: 8, ns: 40, steps: 40, cycles: 4 }, "exact");
-    assert.match(await page.textContent("#vlm-cost"), /exact geometry is slow/);
+    // The exact geometry on a fine lattice over 8 cycles: tens of seconds
+    // (about 7 s at the default 8 × 40 panels and 4 cycles).
+    await setLattice(page, { nc: 12, ns: 60, steps: 40, cycles: 8 }, "exact");
+    assert.match(await page.textContent("#vlm-cost"), /exact geometry takes several seconds/);
     await page.click("#vlm-run");
     assert.equal(await page.isDisabled("#vlm-run"), true, "one run at a time");
     assert.equal(await page.isDisabled("#vlm-cancel"), false);
