@@ -202,19 +202,42 @@ impl Flight {
         // tethered one.
         let g0 = start.glide.last.map_or(-GAMMA_MAX, |(_, x)| x.asin());
         let lo = g0 + 1e-12 * (1.0 + g0.abs());
-        let excess = |g: f64| self.excess(v, g0, g);
+        // The excesses of the last trims, so that the root's limit is read
+        // off without trimming there again.
+        let seen = std::cell::Cell::new([(f64::NAN, None); 2]);
+        let excesses = |g: f64| {
+            let e = self.excesses(v, g);
+            let [last, _] = seen.get();
+            seen.set([(g, e), last]);
+            e
+        };
+        let excess = |g: f64| excess_of(excesses(g), g0, g);
         let g_t = tethered.angle;
         // At the glide the wings do not flap, so free and tethered flight
         // agree there: the tethered climb exists, so the glide is feasible.
         if tethered.limited_by == Limit::Angle {
             return self.climb_general(v);
         }
+        // The tethered angle is one end of the bracket; the other is
+        // searched for on the side where the free root lies.
+        let above = excess(g_t) <= 0.0;
         let mut width = 1e-4 + 1e-3 * g_t.abs();
         for _ in 0..6 {
-            let (a, b) = ((g_t - width).max(lo), (g_t + width).min(GAMMA_MAX));
-            if excess(a) <= 0.0 && excess(b) > 0.0 {
+            let other = if above {
+                (g_t + width).min(GAMMA_MAX)
+            } else {
+                (g_t - width).max(lo)
+            };
+            let e = excess(other);
+            if (e > 0.0) == above {
+                let (a, b) = if above { (g_t, other) } else { (other, g_t) };
                 let g = solve::root(excess, a, b, ANGLE_TOL)?;
-                return Some(self.classify(v, g));
+                let known = seen.get().into_iter().find(|s| s.0 == g).map(|s| s.1);
+                return Some(self.classify_from(
+                    v,
+                    g,
+                    known.unwrap_or_else(|| self.excesses(v, g)),
+                ));
             }
             width *= 8.0;
         }
@@ -235,18 +258,21 @@ impl Flight {
         })
     }
 
-    /// The larger excess at γ; where there is no trim, feasible below the
-    /// glide angle γ0 (no flapping is needed) and infeasible above it (no
-    /// flap amplitude up to π will do).
+    /// The larger excess at γ ([`excess_of`]).
     fn excess(&self, v: f64, g0: f64, g: f64) -> f64 {
-        self.excesses(v, g)
-            .map_or(if g < g0 { -1.0 } else { 1.0 }, |(p, s)| p.max(s))
+        excess_of(self.excesses(v, g), g0, g)
     }
 
     /// The climb at the root γ of the excess, with the limit that binds
-    /// there (a root at the jump to "no trim" is the flap-amplitude limit).
+    /// there.
     fn classify(&self, v: f64, g: f64) -> Climb {
-        let limited_by = match self.excesses(v, g) {
+        self.classify_from(v, g, self.excesses(v, g))
+    }
+
+    /// The climb at the root γ given the excesses there (a root at the jump
+    /// to "no trim" is the flap-amplitude limit).
+    fn classify_from(&self, v: f64, g: f64, excesses: Option<(f64, f64)>) -> Climb {
+        let limited_by = match excesses {
             Some((p, s)) if p.max(s) > -1e-6 => {
                 if p >= s {
                     Limit::Power
@@ -266,6 +292,13 @@ impl Flight {
             limited_by,
         }
     }
+}
+
+/// The larger of the power and stall excesses at γ; where there is no trim,
+/// feasible below the glide angle γ0 (no flapping is needed) and infeasible
+/// above it (no flap amplitude up to π will do).
+fn excess_of(excesses: Option<(f64, f64)>, g0: f64, g: f64) -> f64 {
+    excesses.map_or(if g < g0 { -1.0 } else { 1.0 }, |(p, s)| p.max(s))
 }
 
 /// Where the Newton solves of a climb start: from the roots of the last
