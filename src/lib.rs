@@ -11,6 +11,7 @@
 // Units are written in brackets, "[rad]", "[ρSv²]": not intra-doc links.
 #![allow(rustdoc::broken_intra_doc_links)]
 
+pub mod corrections;
 pub mod error;
 pub mod flight;
 pub mod free_flight;

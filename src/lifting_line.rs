@@ -173,6 +173,9 @@ pub struct SpanStation {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Wing {
     aspect_ratio: f64,
+    /// The aspect ratio the spanwise series see, A·E: A for the paper's
+    /// lifting line (E = 1); see [`Wing::with_edge_factor`].
+    series_aspect: f64,
     sums: Sums,
     forms: Loads<QuadForm>,
 }
@@ -190,12 +193,46 @@ impl Wing {
             ASPECT_RATIO_MAX,
         )?;
         let sums = Sums::new(a);
-        let forms = build_forms(a, &sums);
+        let forms = build_forms(a, a, &sums);
         Ok(Wing {
             aspect_ratio: a,
+            series_aspect: a,
             sums,
             forms,
         })
+    }
+
+    /// The wing of aspect ratio A whose sections have the lift slope
+    /// a = 2π/E instead of 2π (E ≥ 1, Jones' edge-velocity factor; see
+    /// `corrections::finite_chord`). With c0 = 8/(πA), seed eq. 4.11 becomes
+    /// A_n = a/(πA + n·a) = 2/(A·E + 2n): every spanwise series is that of
+    /// the paper at aspect ratio A·E, while the units (the A/2 in front of
+    /// every load) keep A. E = 1 is [`Wing::new`], bit for bit.
+    pub fn with_edge_factor(aspect_ratio: f64, edge_factor: f64) -> Result<Wing, Error> {
+        let a = check(
+            "aspectRatio",
+            aspect_ratio,
+            ASPECT_RATIO_MIN,
+            ASPECT_RATIO_MAX,
+        )?;
+        if edge_factor == 1.0 {
+            return Wing::new(a);
+        }
+        let e = check("edgeFactor", edge_factor, 1.0, 10.0)?;
+        let series_aspect = a * e;
+        let sums = Sums::new(series_aspect);
+        let forms = build_forms(a, series_aspect, &sums);
+        Ok(Wing {
+            aspect_ratio: a,
+            series_aspect,
+            sums,
+            forms,
+        })
+    }
+
+    /// The aspect ratio of the spanwise series, A·E [-] (A for the paper).
+    pub fn series_aspect(&self) -> f64 {
+        self.series_aspect
     }
 
     /// The aspect ratio A [-].
@@ -213,9 +250,9 @@ impl Wing {
         &self.forms
     }
 
-    /// Eq. 4.11: A_1 = 2/(A + 2) [-].
+    /// Eq. 4.11: A_1 = 2/(A + 2) [-] (A·E in place of A with an edge factor).
     pub fn a1_factor(&self) -> f64 {
-        series::a_n(self.aspect_ratio, 1)
+        series::a_n(self.series_aspect, 1)
     }
 
     /// Eq. 4.10: Fourier coefficient a_n for odd n ≥ 1 [-] (zero for even n).
@@ -224,7 +261,7 @@ impl Wing {
             return 0.0;
         }
         let delta = if n == 1 { alpha0 } else { 0.0 };
-        series::a_n(self.aspect_ratio, n) * (delta + series::c_n(n) * alpha1)
+        series::a_n(self.series_aspect, n) * (delta + series::c_n(n) * alpha1)
     }
 
     /// The loads on the right wing in state `state`.
@@ -245,16 +282,17 @@ impl Wing {
     }
 
     /// Section lift coefficient per unit α1 at the tip, C1(1) [-]:
-    /// πA·Σ n b_n = πA·(Σ c_n − (A/2)·Σ b_n), with Σ c_n = 2/π.
+    /// πA·Σ n b_n = πA·(Σ c_n − (A/2)·Σ b_n), with Σ c_n = 2/π (A·E in
+    /// place of the A inside the bracket with an edge factor).
     pub fn section_lift_per_alpha1_tip(&self) -> f64 {
         let a = self.aspect_ratio;
-        PI * a * (2.0 / PI - 0.5 * a * self.sums.sum_b)
+        PI * a * (2.0 / PI - 0.5 * self.series_aspect * self.sums.sum_b)
     }
 
     /// Σ b_n·U_{n−1}(x) = Σ b_n sin nθ / sinθ at x = cosθ = −y, which is the
     /// section lift coefficient per unit α1 divided by πA [-].
     fn alpha1_series(&self, y: f64) -> f64 {
-        let a = self.aspect_ratio;
+        let a = self.series_aspect;
         let y = y.abs();
         if y >= 1.0 {
             return self.section_lift_per_alpha1_tip() / (PI * a);
@@ -285,12 +323,13 @@ impl Wing {
         let ratio = self.a1_factor() * alpha0 + self.alpha1_series(y) * alpha1;
         let sin_theta = (1.0 - y * y).max(0.0).sqrt();
         // c_l = πA·Σ a_n U_{n−1}; Γ = c·c_l/2 with c = (8/πA)·sinθ;
-        // α_i = α − c_l/(2π) (seed eq. 4.2 with a = 2π).
+        // α_i = α − c_l/a (seed eq. 4.2; a = 2π/E, so a = 2π for the paper).
         let section_lift = PI * a * ratio;
+        let slope = 2.0 * PI * a / self.series_aspect;
         SpanStation {
             y,
             circulation: 4.0 * sin_theta * ratio,
-            induced_angle: alpha0 + alpha1 * y.abs() - section_lift / (2.0 * PI),
+            induced_angle: alpha0 + alpha1 * y.abs() - section_lift / slope,
             section_lift,
         }
     }
@@ -369,15 +408,19 @@ impl SectionLift {
 ///
 /// where T1 = Σ n A_n I_1n² = π²/64 − (A/2) S2 (Parseval) and
 /// B = Σ Σ b_n b_m I_nm.
-fn build_forms(a: f64, s: &Sums) -> Loads<QuadForm> {
+///
+/// `a` is the aspect ratio of the units (the A/2 in front of every load),
+/// `ae` that of the series (A·E with an edge factor E, else A): every A
+/// inside the integrals above is `ae`.
+fn build_forms(a: f64, ae: f64, s: &Sums) -> Loads<QuadForm> {
     use var::*;
     let half_a = 0.5 * a;
-    let a1 = series::a_n(a, 1);
+    let a1 = series::a_n(ae, 1);
     let b1 = a1 * K1;
-    let b3 = series::b_n(a, 3);
+    let b3 = series::b_n(ae, 3);
     // ∫Γ y dy = g10·α0 + g11·α1.
     let (g10, g11) = (4.0 / 3.0 * a1, 16.0 / PI * s.s2);
-    let t1 = PI * PI / 64.0 - half_a * s.s2;
+    let t1 = PI * PI / 64.0 - 0.5 * ae * s.s2;
 
     let mut lift = QuadForm::ZERO;
     lift.add(ONE, ALPHA0, half_a * PI * a1)
@@ -427,7 +470,7 @@ fn build_forms(a: f64, s: &Sums) -> Loads<QuadForm> {
         .add(
             ALPHA1,
             ALPHA1,
-            -half_a * (PI / 4.0 * (b1 + b3) + 2.0 * a * s.b_yaw),
+            -half_a * (PI / 4.0 * (b1 + b3) + 2.0 * ae * s.b_yaw),
         );
 
     Loads {

@@ -1,0 +1,253 @@
+//! Finite amplitude: the geometric terms of the flap angle that the small-
+//! angle linearisation of MODEL.md drops.
+//!
+//! The section force is Γ times the cross product of the relative wind and
+//! the span direction (Kutta–Joukowski). With the wing flapped by ϕ about
+//! the x axis (the flight direction), the span direction is
+//! e_yL = (0, cos ϕ, −sin ϕ) exactly, and the freestream (along x) still
+//! meets the section at its geometric angle of attack: flapping about the
+//! flight direction does not change it. So, exactly in ϕ:
+//! - the lift is Γ·cos ϕ per unit span, not Γ (its tilt with the flap);
+//! - the downwash of the wake, vertical for a wake in the plane of the
+//!   flight path (the lifting line's flat wake), w·e_z, makes the section
+//!   force Γ·(e_x·… ) whose backward component is Γ·w·cos ϕ: the induced
+//!   drag ∫Γα_i of MODEL.md becomes ∫Γ α_i cos ϕ;
+//! - the flapping motion's own velocity ϕ'y is normal to the span for any
+//!   ϕ, so the thrust term Γϕ'y and the power Γ(ϕ'y − h') are exact.
+//!
+//! For the wingbeat ϕ = ϕ̄ + Φ cos ωt, the Jacobi–Anger expansion (A&S
+//! 9.1.42–9.1.45) gives cos ϕ = cos ϕ̄·[J0(Φ) − 2J2(Φ) cos 2ωt + …]
+//! − sin ϕ̄·[2J1(Φ) cos ωt − …]: ⟨cos ϕ⟩ = cos ϕ̄·J0(Φ) ≈ 1 − Φ²/4 for
+//! ϕ̄ = 0, the tilt of the mean lift; and the glide's induced drag is
+//! scaled by the same factor, a thrust term of order Φ²ᾱ0².
+//!
+//! The weight cos ϕ(t) is carried as a [`Weight`], its mean and harmonics
+//! 1–4, enough for exact cycle means of its product with two signals of two
+//! harmonics each. Limit: Φ → 0 and ϕ̄ → 0 give the weight 1, the paper.
+//!
+//! Not included: the flap angle's effect on the boundary condition (the
+//! downwash's normal component w·cos ϕ in the angle of attack, a change of
+//! order Φ²·α_i/α, below 0.3 % of the lift for A ≥ 6 and Φ ≤ 0.35) and on
+//! the mutual induction of the two wings (both absent from the project's
+//! small-amplitude lattice too).
+
+use crate::wingbeat::{Signal, HARMONICS};
+
+/// Harmonics carried by a [`Weight`]: twice a [`Signal`]'s.
+pub const WEIGHT_HARMONICS: usize = 2 * HARMONICS;
+
+/// Samples per cycle for a flap angle that is not a pure first harmonic:
+/// the trapezoidal rule is exact for harmonics below it, and those of
+/// cos ϕ(t) above 4 fall like J_n(|ϕ|max), below 1e-15 at n = 28 for
+/// |ϕ| ≤ π/2.
+const SAMPLES: usize = 32;
+
+/// A periodic weight w(t) = mean + Σ_{k=1..4} (cos_k·cos kωt + sin_k·sin kωt).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Weight {
+    /// Cycle mean [-].
+    pub mean: f64,
+    /// Cosine coefficients [-].
+    pub cos: [f64; WEIGHT_HARMONICS],
+    /// Sine coefficients [-].
+    pub sin: [f64; WEIGHT_HARMONICS],
+}
+
+impl Weight {
+    /// The constant weight 1 (the paper's small angles).
+    pub const ONE: Weight = Weight {
+        mean: 1.0,
+        cos: [0.0; WEIGHT_HARMONICS],
+        sin: [0.0; WEIGHT_HARMONICS],
+    };
+
+    /// cos ϕ(t) of the flap angle ϕ(t).
+    pub fn cos_of(flap: &Signal) -> Weight {
+        if flap.cos[1..]
+            .iter()
+            .chain(&flap.sin[1..])
+            .all(|c| *c == 0.0)
+        {
+            jacobi_anger(flap.mean, flap.cos[0], flap.sin[0])
+        } else {
+            sampled(flap)
+        }
+    }
+
+    /// Exact cycle mean of x(t)·y(t)·w(t) for signals of two harmonics:
+    /// Σ over harmonic triples j + l + m = 0 of the complex amplitudes.
+    pub fn mean_product(&self, x: &Signal, y: &Signal) -> f64 {
+        // Complex amplitude of harmonic j ≥ 0 (negative j: conjugate):
+        // X_0 = mean, X_j = (c_j − i s_j)/2.
+        fn amp(mean: f64, c: &[f64], s: &[f64], j: i32) -> (f64, f64) {
+            let k = j.unsigned_abs() as usize;
+            if k == 0 {
+                return (mean, 0.0);
+            }
+            if k > c.len() {
+                return (0.0, 0.0);
+            }
+            let sign = if j > 0 { -1.0 } else { 1.0 };
+            (0.5 * c[k - 1], sign * 0.5 * s[k - 1])
+        }
+        let h = HARMONICS as i32;
+        let mut m = 0.0;
+        for j in -h..=h {
+            let (xr, xi) = amp(x.mean, &x.cos, &x.sin, j);
+            if xr == 0.0 && xi == 0.0 {
+                continue;
+            }
+            for l in -h..=h {
+                let (yr, yi) = amp(y.mean, &y.cos, &y.sin, l);
+                let (wr, wi) = amp(self.mean, &self.cos, &self.sin, -(j + l));
+                let (pr, pi) = (xr * yr - xi * yi, xr * yi + xi * yr);
+                m += pr * wr - pi * wi;
+            }
+        }
+        m
+    }
+}
+
+/// J_n(x) by its power series Σ (−1)^m (x/2)^(2m+n)/(m!(m+n)!) (A&S
+/// 9.1.10): for |x| ≤ 2π the terms fall below 1e-17 of the largest by
+/// m = 30.
+pub fn bessel_j(n: u32, x: f64) -> f64 {
+    let h = 0.5 * x;
+    let mut term = 1.0;
+    for k in 1..=n {
+        term *= h / k as f64;
+    }
+    let mut sum = term;
+    let q = -h * h;
+    for m in 1..40u32 {
+        term *= q / (m as f64 * (m + n) as f64);
+        sum += term;
+        if term.abs() < 1e-18 * sum.abs() {
+            break;
+        }
+    }
+    sum
+}
+
+/// cos(ϕ̄ + a cos ωt + b sin ωt) = cos(ϕ̄ + R cos(ωt − θ)), R = √(a² + b²):
+/// Re[e^{iϕ̄}·Σ iⁿ J_n(R) e^{in(ωt−θ)}] (Jacobi–Anger, A&S 9.1.42–9.1.45),
+/// to harmonic 4.
+fn jacobi_anger(mean: f64, a: f64, b: f64) -> Weight {
+    let r = a.hypot(b);
+    let theta = b.atan2(a);
+    let (sp, cp) = mean.sin_cos();
+    let mut w = Weight {
+        mean: cp * bessel_j(0, r),
+        cos: [0.0; WEIGHT_HARMONICS],
+        sin: [0.0; WEIGHT_HARMONICS],
+    };
+    for n in 1..=WEIGHT_HARMONICS {
+        // Real part of e^{iϕ̄}·2iⁿ: n even → 2cos ϕ̄·(−1)^(n/2);
+        // n odd → −2 sin ϕ̄·(−1)^((n−1)/2).
+        let coef = if n % 2 == 0 {
+            2.0 * cp * if (n / 2) % 2 == 0 { 1.0 } else { -1.0 }
+        } else {
+            -2.0 * sp * if ((n - 1) / 2) % 2 == 0 { 1.0 } else { -1.0 }
+        } * bessel_j(n as u32, r);
+        // cos n(ωt − θ) = cos nθ cos nωt + sin nθ sin nωt.
+        let (s, c) = (n as f64 * theta).sin_cos();
+        w.cos[n - 1] = coef * c;
+        w.sin[n - 1] = coef * s;
+    }
+    w
+}
+
+/// The harmonics of cos ϕ(t) by the trapezoidal rule on SAMPLES points.
+fn sampled(flap: &Signal) -> Weight {
+    let mut w = Weight {
+        mean: 0.0,
+        cos: [0.0; WEIGHT_HARMONICS],
+        sin: [0.0; WEIGHT_HARMONICS],
+    };
+    let step = 2.0 * std::f64::consts::PI / SAMPLES as f64;
+    for i in 0..SAMPLES {
+        let p = i as f64 * step;
+        let v = flap.at(1.0, p).cos();
+        w.mean += v / SAMPLES as f64;
+        for k in 0..WEIGHT_HARMONICS {
+            let (s, c) = ((k + 1) as f64 * p).sin_cos();
+            w.cos[k] += 2.0 * v * c / SAMPLES as f64;
+            w.sin[k] += 2.0 * v * s / SAMPLES as f64;
+        }
+    }
+    w
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    /// ⟨x y w⟩ by brute force: 4096 samples of the exact cos ϕ(t).
+    fn brute(x: &Signal, y: &Signal, flap: &Signal) -> f64 {
+        let n = 4096;
+        (0..n)
+            .map(|i| {
+                let t = 2.0 * PI * i as f64 / n as f64;
+                x.at(1.0, t) * y.at(1.0, t) * flap.at(1.0, t).cos()
+            })
+            .sum::<f64>()
+            / n as f64
+    }
+
+    #[test]
+    fn bessel_series_published_values() {
+        // A&S table 9.1: J0(1) = 0.7651976866, J1(1) = 0.4400505857,
+        // J2(1) = 0.1149034849, J0(π/2)... and the first zero of J0,
+        // 2.4048255577 (A&S table 9.5).
+        assert!((bessel_j(0, 1.0) - 0.7651976866).abs() < 1e-10);
+        assert!((bessel_j(1, 1.0) - 0.4400505857).abs() < 1e-10);
+        assert!((bessel_j(2, 1.0) - 0.1149034849).abs() < 1e-10);
+        assert!(bessel_j(0, 2.4048255577).abs() < 1e-10);
+    }
+
+    #[test]
+    fn triple_means_are_exact() {
+        // Against 4096-sample brute force (exact to rounding for these
+        // band-limited products, whose cos ϕ harmonics beyond 4 are below
+        // J5(0.7) = 1.4e-5 … and are kept by the brute force: the weight's
+        // truncation at harmonic 4 bounds the difference by 2·J5·|x||y|,
+        // allowed 1e-4 at Φ = 0.5 with a second harmonic, 1e-12 without).
+        let x = Signal {
+            mean: 0.3,
+            cos: [0.2, 0.05],
+            sin: [-0.1, 0.02],
+        };
+        let y = Signal::first(-0.1, 0.4, 0.3);
+        for flap in [
+            Signal::first(0.1, 0.35, 0.0),
+            Signal::first(-0.2, 0.2, 0.25),
+            Signal::first(0.0, 0.0, 0.0),
+        ] {
+            let w = Weight::cos_of(&flap);
+            let exact = w.mean_product(&y, &y);
+            assert!((exact - brute(&y, &y, &flap)).abs() < 1e-12, "{flap:?}");
+            let d = (w.mean_product(&x, &y) - brute(&x, &y, &flap)).abs();
+            assert!(d < 1e-4, "{flap:?}: {d}");
+        }
+        let flap = Signal {
+            mean: 0.1,
+            cos: [0.3, 0.05],
+            sin: [0.0, 0.02],
+        };
+        let w = Weight::cos_of(&flap);
+        assert!((w.mean_product(&y, &y) - brute(&y, &y, &flap)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn small_amplitude_limit() {
+        // Φ → 0: ⟨cos ϕ⟩ = J0(Φ) = 1 − Φ²/4 + Φ⁴/64 − …: the tilt of the
+        // mean lift is Φ²/4 to second order (remainder below Φ⁴/64).
+        for phi in [0.35, 0.2, 0.05, 1e-4] {
+            let w = Weight::cos_of(&Signal::first(0.0, phi, 0.0));
+            let tilt = 1.0 - w.mean;
+            assert!((tilt - phi * phi / 4.0).abs() <= phi.powi(4) / 64.0 + 1e-16);
+        }
+        assert_eq!(Weight::cos_of(&Signal::default()), Weight::ONE);
+    }
+}

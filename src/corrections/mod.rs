@@ -1,0 +1,141 @@
+//! The corrected model: three published corrections of the paper's
+//! quasi-steady lifting line (project issue #12), each switchable on its
+//! own and each reducing to the paper's model in its limit.
+//!
+//! - [`finite_chord`]: Jones' (1941) lifting-surface correction of the lift
+//!   slope, through the edge-velocity factor E (vanishes as A → ∞).
+//! - [`finite_amplitude`]: the tilt of the lift and of the induced drag
+//!   with the flap angle, exact in ϕ (vanishes as Φ, ϕ̄ → 0).
+//! - [`shed_wake`]: Theodorsen's (1935) lag of the circulation's harmonic
+//!   part inside the lifting line (vanishes as ω → 0).
+//!
+//! Signals are a mean plus harmonics, so each correction keeps every cycle
+//! mean in closed form: a complex factor on each harmonic of the Fourier
+//! coefficients a_n (shed wake), and exact means of triple products with
+//! the weight cos ϕ(t) (finite amplitude). No time stepping.
+//!
+//! [`Model::Paper`] is the paper's model, bit for bit: [`wing`] is then
+//! `Wing::new` and [`analyse`] is `wingbeat::analyse`.
+
+mod complex;
+mod cycle;
+pub mod finite_amplitude;
+pub mod finite_chord;
+pub mod shed_wake;
+
+pub use complex::Complex;
+pub use cycle::analyse_corrected;
+
+use crate::error::Error;
+use crate::lifting_line::Wing;
+use crate::wingbeat::{self, Cycle, Kinematics};
+
+/// Which corrections the corrected model applies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Corrections {
+    /// Jones' finite-chord (lifting-surface) correction of the lift slope.
+    pub finite_chord: bool,
+    /// The flap angle's tilt of the lift and of the induced drag.
+    pub finite_amplitude: bool,
+    /// Theodorsen's lag of the circulation (the shed wake).
+    pub shed_wake: bool,
+}
+
+impl Corrections {
+    /// Every correction.
+    pub const ALL: Corrections = Corrections {
+        finite_chord: true,
+        finite_amplitude: true,
+        shed_wake: true,
+    };
+}
+
+impl Default for Corrections {
+    fn default() -> Self {
+        Corrections::ALL
+    }
+}
+
+/// The aerodynamic model of a wingbeat analysis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Model {
+    /// Iosilevskii's (2014) closed form, exactly as the paper has it.
+    #[default]
+    Paper,
+    /// The paper's closed form with the given corrections.
+    Corrected(Corrections),
+}
+
+/// The names of [`Model`] in the JS API.
+pub const MODEL_NAMES: &[&str] = &["paper", "corrected"];
+
+impl Model {
+    /// The model of JS name `name` ("paper" or "corrected", with every
+    /// correction), or an error naming `field`.
+    pub fn from_name(field: &str, name: &str) -> Result<Model, Error> {
+        match name {
+            "paper" => Ok(Model::Paper),
+            "corrected" => Ok(Model::Corrected(Corrections::ALL)),
+            _ => Err(Error::NotAllowed {
+                field: field.to_string(),
+                value: name.to_string(),
+                allowed: MODEL_NAMES,
+            }),
+        }
+    }
+
+    /// The JS name of the model ("corrected" for any set of corrections).
+    pub fn name(&self) -> &'static str {
+        match self {
+            Model::Paper => "paper",
+            Model::Corrected(_) => "corrected",
+        }
+    }
+
+    /// The corrections applied (none for the paper).
+    pub fn corrections(&self) -> Corrections {
+        match self {
+            Model::Paper => Corrections {
+                finite_chord: false,
+                finite_amplitude: false,
+                shed_wake: false,
+            },
+            Model::Corrected(c) => *c,
+        }
+    }
+
+    /// Whether the cycle means are those of the quasi-steady, small-angle
+    /// quadratic forms of the wing (no amplitude or frequency dependence
+    /// beyond the paper's): true for the paper and for the finite-chord
+    /// correction alone.
+    pub fn is_quadratic(&self) -> bool {
+        let c = self.corrections();
+        !c.finite_amplitude && !c.shed_wake
+    }
+}
+
+/// The wing of aspect ratio A [-] for `model`: the paper's, or with the
+/// finite-chord correction Jones' edge factor E(A).
+pub fn wing(aspect_ratio: f64, model: Model) -> Result<Wing, Error> {
+    if model.corrections().finite_chord {
+        crate::error::check(
+            "aspectRatio",
+            aspect_ratio,
+            crate::lifting_line::ASPECT_RATIO_MIN,
+            crate::lifting_line::ASPECT_RATIO_MAX,
+        )?;
+        Wing::with_edge_factor(aspect_ratio, finite_chord::edge_factor(aspect_ratio))
+    } else {
+        Wing::new(aspect_ratio)
+    }
+}
+
+/// Analyse one cycle of `kin` on `wing` (built by [`wing`] for the same
+/// model) with `model`.
+pub fn analyse(wing: &Wing, kin: &Kinematics, model: Model) -> Cycle {
+    if model.is_quadratic() {
+        wingbeat::analyse(wing, kin)
+    } else {
+        analyse_corrected(wing, kin, model.corrections())
+    }
+}

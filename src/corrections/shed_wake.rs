@@ -1,0 +1,308 @@
+//! The shed wake: an unsteady (Theodorsen-type) lag of the circulation.
+//!
+//! The paper's lifting line is quasi-steady: the circulation follows the
+//! angle of attack with no delay, as if the vorticity shed at the trailing
+//! edge as the circulation changes had no effect. Theodorsen (1935, NACA
+//! Report 496, eq. for C(k) on p. 8) gives the lag of the circulatory lift
+//! of a two-dimensional section oscillating at reduced frequency
+//! k = ωb/v (b the semichord):
+//!
+//! C(k) = H1⁽²⁾(k) / (H1⁽²⁾(k) + i·H0⁽²⁾(k)),  H_n⁽²⁾ = J_n − i·Y_n,
+//!
+//! for a motion ∝ e^{iωt}. C(0) = 1, C(∞) = ½.
+//!
+//! Finite wing. Inside the lifting line, the section relation
+//! Γ = ½·a·c·(α − α_i) becomes Γ̂ = ½·a·c·C(k)·(α̂ − α̂_i) for the complex
+//! amplitude of each harmonic: the section lift slope a becomes a·C(k), one
+//! complex factor at one effective reduced frequency for the whole span.
+//! Seed eq. 4.11 then gives A_n(C) = a·C/(πA + n·a·C) = 2C/(A·E + 2nC),
+//! so the Fourier coefficient a_n of each harmonic is multiplied by
+//!
+//! R_n = A_n(C)/A_n(1) = (A·E + 2n)·C / (A·E + 2n·C)   (this module's eq. R).
+//!
+//! The trailing (spanwise) vortices stay quasi-steady; only the shed wake's
+//! lag enters, and more weakly the larger the induced part of the angle of
+//! attack: R_1 → C as A → ∞ (strip theory) and R_n → 1 as n → ∞. The same
+//! construction is the low-frequency unsteady lifting line of Phlips, East
+//! & Pratt (1981) and James (1975) to first order in the shed wake's
+//! strength, with the section's C(k) in place of their A-dependent kernel.
+//!
+//! Effective reduced frequency: that of the mean chord c̄ = S/s = 2/A
+//! (units of s), k = ω·c̄/2 = ω/A (time in s/v, so ω is already reduced).
+//! Harmonic j of the wingbeat has k_j = j·k.
+//!
+//! Limits: ω → 0 gives k → 0, C → 1 and R_n → 1: the paper's model.
+
+use std::f64::consts::PI;
+
+use super::complex::Complex;
+
+/// Modes n = 1, 3, …, 2·LAGGED_MODES − 1 carry the lag; higher modes stay
+/// quasi-steady. The change of mode n is ∝ (R_n − 1)·(its share of a load);
+/// with |R_n − 1| ≤ A·E·|C − 1|/(2n) and the shares of mode n in lift,
+/// power and induced drag falling as n⁻⁵ or faster, the modes left out
+/// change any load by less than 1e-5 of the first mode's change (n ≥ 7).
+pub const LAGGED_MODES: usize = 3;
+
+/// Below this reduced frequency C(k) is taken as exactly 1 (its deviation
+/// is about (π/2)·k, under 1e-12 there) [-].
+const K_QUASI_STEADY: f64 = 1e-12;
+
+/// The effective reduced frequency of the wing, k = ω/A on the mean chord
+/// 2/A [-], for dimensionless frequency ω [-] and aspect ratio A [-].
+pub fn reduced_frequency(omega: f64, aspect_ratio: f64) -> f64 {
+    omega.abs() / aspect_ratio
+}
+
+/// Bessel functions (J0, Y0, J1, Y1) of x > 0, by the polynomial
+/// approximations of Abramowitz & Stegun (1964) eqs. 9.4.1–9.4.6 (absolute
+/// errors below 1.1e-7 in J, Y or, for 9.4.3/9.4.6, in their moduli and
+/// phases; checked in the tests against integral representations).
+// The coefficients are A&S's as printed (two equal 2/π and π/4 to their
+// 7–8 digits): kept so that the source can be checked line by line.
+#[allow(clippy::approx_constant)]
+pub fn bessel_01(x: f64) -> (f64, f64, f64, f64) {
+    if x <= 3.0 {
+        let t = (x / 3.0).powi(2);
+        let poly = |c: &[f64]| c.iter().rev().fold(0.0, |acc, &ci| acc * t + ci);
+        // 9.4.1
+        let j0 = poly(&[
+            1.0, -2.2499997, 1.2656208, -0.3163866, 0.0444479, -0.0039444, 0.0002100,
+        ]);
+        // 9.4.2
+        let ln = (2.0 / PI) * (0.5 * x).ln();
+        let y0 = ln * j0
+            + poly(&[
+                0.36746691,
+                0.60559366,
+                -0.74350384,
+                0.25300117,
+                -0.04261214,
+                0.00427916,
+                -0.00024846,
+            ]);
+        // 9.4.4
+        let j1 = x * poly(&[
+            0.5,
+            -0.56249985,
+            0.21093573,
+            -0.03954289,
+            0.00443319,
+            -0.00031761,
+            0.00001109,
+        ]);
+        // 9.4.5
+        let y1 = (x * ln * j1
+            + poly(&[
+                -0.6366198, 0.2212091, 2.1682709, -1.3164827, 0.3123951, -0.0400976, 0.0027873,
+            ]))
+            / x;
+        (j0, y0, j1, y1)
+    } else {
+        let t = 3.0 / x;
+        let poly = |c: &[f64]| c.iter().rev().fold(0.0, |acc, &ci| acc * t + ci);
+        // 9.4.3
+        let f0 = poly(&[
+            0.79788456,
+            -0.00000077,
+            -0.00552740,
+            -0.00009512,
+            0.00137237,
+            -0.00072805,
+            0.00014476,
+        ]);
+        let th0 = x + poly(&[
+            -0.78539816,
+            -0.04166397,
+            -0.00003954,
+            0.00262573,
+            -0.00054125,
+            -0.00029333,
+            0.00013558,
+        ]);
+        // 9.4.6
+        let f1 = poly(&[
+            0.79788456,
+            0.00000156,
+            0.01659667,
+            0.00017105,
+            -0.00249511,
+            0.00113653,
+            -0.00020033,
+        ]);
+        let th1 = x + poly(&[
+            -2.35619449,
+            0.12499612,
+            0.00005650,
+            -0.00637879,
+            0.00074348,
+            0.00079824,
+            -0.00029166,
+        ]);
+        let r = x.sqrt();
+        (
+            f0 * th0.cos() / r,
+            f0 * th0.sin() / r,
+            f1 * th1.cos() / r,
+            f1 * th1.sin() / r,
+        )
+    }
+}
+
+/// Theodorsen's function C(k) = F + iG for reduced frequency k ≥ 0
+/// (NACA Report 496), from [`bessel_01`]; C = 1 for k below 1e-12.
+pub fn theodorsen(k: f64) -> Complex {
+    if k < K_QUASI_STEADY {
+        return Complex::real(1.0);
+    }
+    let (j0, y0, j1, y1) = bessel_01(k);
+    let h0 = Complex::new(j0, -y0);
+    let h1 = Complex::new(j1, -y1);
+    h1 / (h1 + Complex::new(0.0, 1.0) * h0)
+}
+
+/// R.T. Jones' (1938, NACA Report 629) two-pole approximation of C(k),
+/// 1 − 0.165/(1 − 0.0455i/k) − 0.335/(1 − 0.3i/k): a reference for the
+/// tests (within about 0.01 of the exact function).
+pub fn theodorsen_jones(k: f64) -> Complex {
+    let one = Complex::real(1.0);
+    let pole = |a: f64, b: f64| Complex::real(a) / Complex::new(1.0, -b / k);
+    one - pole(0.165, 0.0455) - pole(0.335, 0.3)
+}
+
+/// Eq. R of the module: the factor R_n = (A·E + 2n)·C/(A·E + 2n·C) on the
+/// harmonic part of the Fourier coefficient a_n, with `series_aspect` = A·E.
+pub fn mode_factor(series_aspect: f64, n: u32, c: Complex) -> Complex {
+    let n2 = 2.0 * n as f64;
+    (c.scale(series_aspect + n2)) / (Complex::real(series_aspect) + c.scale(n2))
+}
+
+/// The lag of the first LAGGED_MODES modes at harmonic j = 1, 2 of the
+/// wingbeat: `factors[j−1][m]` is R_{2m+1}(C(j·k)).
+pub fn mode_factors(
+    series_aspect: f64,
+    k: f64,
+) -> [[Complex; LAGGED_MODES]; crate::wingbeat::HARMONICS] {
+    let mut f = [[Complex::real(1.0); LAGGED_MODES]; crate::wingbeat::HARMONICS];
+    for (j, row) in f.iter_mut().enumerate() {
+        let c = theodorsen((j + 1) as f64 * k);
+        for (m, r) in row.iter_mut().enumerate() {
+            *r = mode_factor(series_aspect, 2 * m as u32 + 1, c);
+        }
+    }
+    f
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Composite Simpson's rule with n (even) panels.
+    fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64, n: usize) -> f64 {
+        let h = (b - a) / n as f64;
+        let mut s = f(a) + f(b);
+        for i in 1..n {
+            s += f(a + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
+        }
+        s * h / 3.0
+    }
+
+    /// Bessel's integrals (A&S 9.1.21 and 9.1.22): J_n = (1/π)∫₀^π cos(nθ −
+    /// x sinθ)dθ; Y_n = (1/π)∫₀^π sin(x sinθ − nθ)dθ − (1/π)∫₀^∞ (e^{nt} +
+    /// (−1)^n e^{−nt}) e^{−x sinh t} dt. Simpson's rule on 4000 and 40000
+    /// panels: errors below 1e-10 for these smooth integrands.
+    fn bessel_integral(n: i32, x: f64) -> (f64, f64) {
+        let nf = n as f64;
+        let j = simpson(|t| (nf * t - x * t.sin()).cos(), 0.0, PI, 4000) / PI;
+        let y1 = simpson(|t| (x * t.sin() - nf * t).sin(), 0.0, PI, 4000) / PI;
+        let sign = if n % 2 == 0 { 1.0 } else { -1.0 };
+        // e^{−x sinh t} < 1e-30 beyond t = asinh(70/x).
+        let top = (70.0 / x).asinh();
+        let y2 = simpson(
+            |t| ((nf * t).exp() + sign * (-nf * t).exp()) * (-x * t.sinh()).exp(),
+            0.0,
+            top,
+            40000,
+        ) / PI;
+        (j, y1 - y2)
+    }
+
+    #[test]
+    fn bessel_polynomials_match_the_integrals() {
+        // A&S bound the errors by 1.1e-7 (absolute, or for x ≥ 3 in the
+        // modulus and phase); allowed 2e-7 (and 2e-7·(1 + |Y|) for the
+        // logarithmic Y near 0).
+        for x in [0.02, 0.1, 0.3, 1.0, 2.0, 2.99, 3.01, 5.0, 10.0, 30.0] {
+            let (j0, y0, j1, y1) = bessel_01(x);
+            let (rj0, ry0) = bessel_integral(0, x);
+            let (rj1, ry1) = bessel_integral(1, x);
+            for (v, r, name) in [
+                (j0, rj0, "J0"),
+                (y0, ry0, "Y0"),
+                (j1, rj1, "J1"),
+                (y1, ry1, "Y1"),
+            ] {
+                assert!(
+                    (v - r).abs() < 2e-7 * (1.0 + r.abs()),
+                    "{name}({x}) = {v}, integral {r}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn theodorsen_matches_its_published_table() {
+        // Theodorsen (1935) / Bisplinghoff, Ashley & Halfman (1955) table
+        // 5-1: C(k) to four decimals; allowed 1e-4 (their rounding).
+        for (k, f, g) in [
+            (1.0, 0.5394, -0.1003),
+            (0.5, 0.5979, -0.1507),
+            (0.1, 0.8319, -0.1723),
+        ] {
+            let c = theodorsen(k);
+            assert!(
+                (c.re - f).abs() < 1e-4 && (c.im - g).abs() < 1e-4,
+                "C({k}) = {c:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn theodorsen_limits_and_jones_approximation() {
+        // k → 0: C → 1, with 1 − F ≈ (π/2)k (the leading term of the
+        // small-k expansion, whose next term is O(k² ln k)).
+        let k = 1e-4;
+        let c = theodorsen(k);
+        assert!(((1.0 - c.re) / (0.5 * PI * k) - 1.0).abs() < 0.01, "{c:?}");
+        assert_eq!(theodorsen(0.0), Complex::real(1.0));
+        // k → ∞: C → ½.
+        let c = theodorsen(1e4);
+        assert!((c.re - 0.5).abs() < 1e-4 && c.im.abs() < 1e-4, "{c:?}");
+        // Jones' approximation: within 0.015 everywhere on a grid (measured
+        // at most 0.0145, at k = 0.41: the approximation's own error).
+        for i in 1..=200 {
+            let k = 0.01 * i as f64;
+            let d = (theodorsen(k) - theodorsen_jones(k)).abs();
+            assert!(d < 0.015, "k = {k}: {d}");
+        }
+    }
+
+    #[test]
+    fn mode_factor_limits() {
+        let c = theodorsen(0.3);
+        // Quasi-steady: C = 1 gives R_n = 1.
+        assert_eq!(mode_factor(8.0, 1, Complex::real(1.0)), Complex::real(1.0));
+        // Strip theory: A → ∞ gives R_1 → C.
+        let r = mode_factor(1e9, 1, c);
+        assert!((r - c).abs() < 1e-8, "{r:?}");
+        // High modes: R_n → 1 as n grows.
+        let r = mode_factor(8.0, 4001, c);
+        assert!((r - Complex::real(1.0)).abs() < 2e-3, "{r:?}");
+        // ω → 0 gives R = 1 for every mode and harmonic.
+        for row in mode_factors(8.0, reduced_frequency(0.0, 8.0)) {
+            for r in row {
+                assert_eq!(r, Complex::real(1.0));
+            }
+        }
+    }
+}
