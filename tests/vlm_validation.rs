@@ -1,10 +1,13 @@
 //! The validation table: the closed form (quasi-steady lifting line,
-//! `wingbeat::analyse`) against the unsteady vortex-lattice method over
-//! A ∈ {6, 8, 12}, ω ∈ {0.1, 0.25, 0.5, 1, 2}, κ ∈ {0, 0.5, 0.9}.
+//! `wingbeat::analyse`) and the corrected model (`corrections::analyse`
+//! with every correction) against the unsteady vortex-lattice method over
+//! A ∈ {6, 8, 12}, ω ∈ {0.1, 0.25, 0.5, 1, 1.5, 2}, κ ∈ {0, 0.5, 0.9} at
+//! Φ = 0.2 rad, and A ∈ {6, 8, 12}, ω ∈ {0.25, 0.5, 1, 1.5}, κ ∈ {0, 0.9} at
+//! Φ = 0.35 rad.
 //!
-//! The wingbeat is the standard one of MODEL.md, tethered, with Φ = 0.2 rad,
-//! ᾱ_g0 = 0.05 rad and nothing else (no mean twist gradient, flap angle or
-//! sweep). Both models give the right wing's cycle means of lift, thrust and
+//! The wingbeat is the standard one of MODEL.md, tethered, with flap
+//! amplitude Φ, ᾱ_g0 = 0.05 rad and nothing else (no mean twist gradient,
+//! flap angle or sweep). Both models give the right wing's cycle means of lift, thrust and
 //! power and the efficiency η = (⟨T⟩ − T_glide)/⟨P⟩. For the VLM, T_glide is
 //! the near-field thrust (minus the Kutta–Joukowski induced drag, with
 //! leading-edge suction) of a steady VLM run on the same mesh at the mean
@@ -16,7 +19,9 @@
 //! Δ = (closed form − VLM)/|VLM|. ΔT is that of the flapping thrust
 //! ⟨T⟩ − T_glide, the numerator of η: ⟨T⟩ itself changes sign inside the
 //! grid (drag at low ω, thrust at high ω), where its relative difference
-//! would mean nothing. The CSV also holds ⟨T⟩ and T_glide of both.
+//! would mean nothing. The CSV also holds ⟨T⟩ and T_glide of both. For the
+//! corrected model, ΔT is taken relative to max(|⟨P⟩|, |⟨T⟩ − T_glide|) of
+//! the VLM (issue #12's measure, finite where the flapping thrust is small).
 //!
 //! With FLAPLINE_REGENERATE_VALIDATION=1 the test writes
 //! tests/validation/vlm_closed_form.{csv,md}; otherwise it checks that the
@@ -27,27 +32,36 @@
 //! Discretisation (justified by `table_discretisation_is_converged`, which
 //! runs under VLM_HEAVY=1 or in release builds): SmallAmplitude geometry,
 //! 8 × 32 panels (cosine), 40 steps per cycle; 2 cycles for ω ≤ 0.5, 3 at
-//! ω = 1, 4 at ω = 2, so the averaged cycle starts at least 9.4 semi-spans
+//! ω = 1, 4 at ω = 1.5 and 2, so the averaged cycle starts at least 8.4 semi-spans
 //! of wake after the impulsive start.
 
 mod common;
 
 use common::heavy;
+use flapline::corrections::{self, Corrections, Model};
 use flapline::kinematics::WingState;
-use flapline::lifting_line::Wing;
 use flapline::vlm::{solve, Geometry, VlmConfig, VlmResult};
-use flapline::wingbeat::{analyse, Kinematics, Wingbeat};
+use flapline::wingbeat::{Kinematics, Wingbeat};
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::time::Instant;
 
-/// Flap amplitude Φ [rad].
+/// Flap amplitude Φ of the main grid [rad].
 const PHI: f64 = 0.2;
+/// Flap amplitude Φ of the large-amplitude cases [rad].
+const PHI_LARGE: f64 = 0.35;
+const OMEGA_LARGE: [f64; 4] = [0.25, 0.5, 1.0, 1.5];
+const KAPPA_LARGE: [f64; 2] = [0.0, 0.9];
+/// Issue #12's goal region: ω from 0.25 to 1.5 (all A, κ and Φ here).
+const GOAL_OMEGA: (f64, f64) = (0.25, 1.5);
+/// Issue #12's goals for the corrected model [%]: mean lift and power
+/// within 4 %, flapping thrust within 8 % of max(|P|, |T_f|).
+const GOAL: [f64; 3] = [4.0, 8.0, 4.0];
 /// Mean root twist ᾱ_g0 [rad].
 const ALPHA: f64 = 0.05;
 const ASPECT: [f64; 3] = [6.0, 8.0, 12.0];
-const OMEGA: [f64; 5] = [0.1, 0.25, 0.5, 1.0, 2.0];
+const OMEGA: [f64; 6] = [0.1, 0.25, 0.5, 1.0, 1.5, 2.0];
 const KAPPA: [f64; 3] = [0.0, 0.5, 0.9];
 /// The closed form is "within 5 %" when every |Δ| is at most this [%].
 const WITHIN: f64 = 5.0;
@@ -56,7 +70,7 @@ const WITHIN: f64 = 5.0;
 const MESH: (usize, usize, usize) = (8, 32, 40);
 
 /// Cycles marched at ω: the averaged (last) cycle starts after
-/// 2π(cycles − 1)/ω ≥ 9.4 semi-spans of wake. One more cycle changes the
+/// 2π(cycles − 1)/ω ≥ 8.4 semi-spans of wake (9.4 except at ω = 1.5). One more cycle changes the
 /// VLM's mean lift by at most 0.03 % and its flapping thrust and power by
 /// at most 0.06 % (measured at the grid's corners, ω = 0.1 and 2, in
 /// `table_discretisation_is_converged`).
@@ -70,10 +84,10 @@ fn cycles(omega: f64) -> usize {
     }
 }
 
-fn wingbeat(omega: f64, kappa: f64, alpha: f64) -> Kinematics {
+fn wingbeat(phi: f64, omega: f64, kappa: f64, alpha: f64) -> Kinematics {
     Wingbeat {
         omega,
-        flap_amplitude: PHI,
+        flap_amplitude: phi,
         twist_ratio: kappa,
         mean_root_twist: alpha,
         ..Default::default()
@@ -100,8 +114,12 @@ impl Means {
 }
 
 fn closed_form(a: f64, kin: &Kinematics) -> Means {
-    let wing = Wing::new(a).expect("valid aspect ratio");
-    let c = analyse(&wing, kin);
+    model_means(a, kin, Model::Paper)
+}
+
+fn model_means(a: f64, kin: &Kinematics, model: Model) -> Means {
+    let wing = corrections::wing(a, model).expect("valid aspect ratio");
+    let c = corrections::analyse(&wing, kin, model);
     Means {
         lift: c.mean.lift,
         thrust: c.mean.thrust,
@@ -153,35 +171,87 @@ fn pct(cf: f64, vlm: f64) -> f64 {
     100.0 * (cf - vlm) / vlm.abs()
 }
 
+/// The four differences of a model from the VLM [%]: ΔL, ΔT (flapping
+/// thrust, relative to |T_f| for the paper's columns or to
+/// max(|P|, |T_f|) for the goal measure), ΔP, Δη.
+fn differences(m: &Means, vlm: &Means, goal_measure: bool) -> [f64; 4] {
+    let t_ref = if goal_measure {
+        vlm.power.abs().max(vlm.flap_thrust().abs())
+    } else {
+        vlm.flap_thrust().abs()
+    };
+    [
+        pct(m.lift, vlm.lift),
+        100.0 * (m.flap_thrust() - vlm.flap_thrust()) / t_ref,
+        pct(m.power, vlm.power),
+        pct(m.efficiency(), vlm.efficiency()),
+    ]
+}
+
+/// The corrected model with the given corrections.
+fn corrected(finite_chord: bool, finite_amplitude: bool, shed_wake: bool) -> Model {
+    Model::Corrected(Corrections {
+        finite_chord,
+        finite_amplitude,
+        shed_wake,
+    })
+}
+
 #[derive(Debug, Clone, PartialEq)]
 struct Row {
     a: f64,
+    phi: f64,
     omega: f64,
     kappa: f64,
     cycles: usize,
     cf: Means,
+    corr: Means,
     vlm: Means,
-    /// ΔL, ΔT (flapping thrust), ΔP, Δη [%].
+    /// ΔL, ΔT (flapping thrust), ΔP, Δη of the paper's closed form [%].
     d: [f64; 4],
+    /// The same for the corrected model, ΔT relative to max(|P|, |T_f|) [%].
+    dc: [f64; 4],
 }
 
 impl Row {
-    fn new(a: f64, omega: f64, kappa: f64, cycles: usize, cf: Means, vlm: Means) -> Row {
-        let d = [
-            pct(cf.lift, vlm.lift),
-            pct(cf.flap_thrust(), vlm.flap_thrust()),
-            pct(cf.power, vlm.power),
-            pct(cf.efficiency(), vlm.efficiency()),
-        ];
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        a: f64,
+        phi: f64,
+        omega: f64,
+        kappa: f64,
+        cycles: usize,
+        cf: Means,
+        corr: Means,
+        vlm: Means,
+    ) -> Row {
         Row {
             a,
+            phi,
             omega,
             kappa,
             cycles,
+            d: differences(&cf, &vlm, false),
+            dc: differences(&corr, &vlm, true),
             cf,
+            corr,
             vlm,
-            d,
         }
+    }
+
+    fn in_goal_region(&self) -> bool {
+        (GOAL_OMEGA.0..=GOAL_OMEGA.1).contains(&self.omega)
+    }
+
+    /// The corrected model's loads beyond the goals (L, T, P).
+    fn beyond_goal(&self) -> Vec<&'static str> {
+        ["L", "T", "P"]
+            .into_iter()
+            .zip([self.dc[0], self.dc[1], self.dc[2]])
+            .zip(GOAL)
+            .filter(|((_, d), g)| d.abs() > *g)
+            .map(|((n, _), _)| n)
+            .collect()
     }
 
     /// Reduced frequency on the root semichord, k = ωc0/2 = 4ω/(πA).
@@ -209,24 +279,46 @@ impl Row {
     }
 }
 
-fn compute_row(a: f64, omega: f64, kappa: f64) -> Row {
-    let kin = wingbeat(omega, kappa, ALPHA);
+fn compute_row(a: f64, phi: f64, omega: f64, kappa: f64) -> Row {
+    let kin = wingbeat(phi, omega, kappa, ALPHA);
     let cyc = cycles(omega);
     let cfg = vlm_config(a, omega, MESH, cyc);
-    Row::new(a, omega, kappa, cyc, closed_form(a, &kin), vlm(&cfg, &kin))
+    Row::new(
+        a,
+        phi,
+        omega,
+        kappa,
+        cyc,
+        closed_form(a, &kin),
+        model_means(a, &kin, Model::Corrected(Corrections::ALL)),
+        vlm(&cfg, &kin),
+    )
+}
+
+/// Every case: the main grid at Φ = 0.2, then the large-amplitude cases.
+fn cases() -> Vec<(f64, f64, f64, f64)> {
+    let mut c: Vec<(f64, f64, f64, f64)> = vec![];
+    for &a in &ASPECT {
+        for &w in &OMEGA {
+            for &k in &KAPPA {
+                c.push((a, PHI, w, k));
+            }
+        }
+    }
+    for &a in &ASPECT {
+        for &w in &OMEGA_LARGE {
+            for &k in &KAPPA_LARGE {
+                c.push((a, PHI_LARGE, w, k));
+            }
+        }
+    }
+    c
 }
 
 /// Every case of the grid, on all available threads (each case is
 /// computed alone, so the result does not depend on the thread count).
 fn table() -> Vec<Row> {
-    let cases: Vec<(f64, f64, f64)> = ASPECT
-        .iter()
-        .flat_map(|&a| {
-            OMEGA
-                .iter()
-                .flat_map(move |&w| KAPPA.iter().map(move |&k| (a, w, k)))
-        })
-        .collect();
+    let cases = cases();
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get().min(8));
     let next = std::sync::atomic::AtomicUsize::new(0);
     let mut rows: Vec<(usize, Row)> = std::thread::scope(|s| {
@@ -236,10 +328,10 @@ fn table() -> Vec<Row> {
                     let mut out = vec![];
                     loop {
                         let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                        let Some(&(a, w, k)) = cases.get(i) else {
+                        let Some(&(a, phi, w, k)) = cases.get(i) else {
                             break;
                         };
-                        out.push((i, compute_row(a, w, k)));
+                        out.push((i, compute_row(a, phi, w, k)));
                     }
                     out
                 })
@@ -258,9 +350,14 @@ fn table() -> Vec<Row> {
 // Files.
 // ---------------------------------------------------------------------------
 
-const CSV_HEADER: &str = "A,omega,kappa,cycles,k0,\
+const CSV_HEADER: &str = "A,phi,omega,kappa,cycles,k0,\
 lift_cf,lift_vlm,thrust_cf,thrust_vlm,glide_thrust_cf,glide_thrust_vlm,\
-power_cf,power_vlm,eta_cf,eta_vlm,dL_pct,dT_pct,dP_pct,deta_pct,within_5pct";
+power_cf,power_vlm,eta_cf,eta_vlm,dL_pct,dT_pct,dP_pct,deta_pct,within_5pct,\
+lift_corr,thrust_corr,glide_thrust_corr,power_corr,eta_corr,\
+dL_corr_pct,dT_corr_pct_of_max_P_T,dP_corr_pct,deta_corr_pct,corr_within_goal";
+
+/// Fields per CSV line.
+const CSV_FIELDS: usize = 31;
 
 fn dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/validation")
@@ -284,8 +381,9 @@ fn csv(rows: &[Row]) -> String {
         ];
         let _ = write!(
             s,
-            "{},{},{},{},{:.4}",
+            "{},{},{},{},{},{:.4}",
             r.a,
+            r.phi,
             r.omega,
             r.kappa,
             r.cycles,
@@ -297,45 +395,90 @@ fn csv(rows: &[Row]) -> String {
         for d in r.d {
             let _ = write!(s, ",{d:.6}");
         }
-        let _ = writeln!(s, ",{}", r.beyond().is_empty());
+        let _ = write!(s, ",{}", r.beyond().is_empty());
+        for x in [
+            r.corr.lift,
+            r.corr.thrust,
+            r.corr.glide_thrust,
+            r.corr.power,
+            r.corr.efficiency(),
+        ] {
+            let _ = write!(s, ",{x:.9e}");
+        }
+        for d in r.dc {
+            let _ = write!(s, ",{d:.6}");
+        }
+        let _ = writeln!(s, ",{}", r.beyond_goal().is_empty());
     }
     s
 }
 
-/// Parses a CSV written by [`csv`]: the rows and the stored (η_cf, η_vlm).
-fn parse_csv(text: &str) -> Vec<(Row, [f64; 2])> {
+/// Parses a CSV written by [`csv`]: the rows and the stored
+/// (η_cf, η_vlm, η_corr).
+fn parse_csv(text: &str) -> Vec<(Row, [f64; 3])> {
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some(CSV_HEADER), "CSV header");
     lines
         .filter(|l| !l.is_empty())
         .map(|l| {
             let f: Vec<&str> = l.split(',').collect();
-            assert_eq!(f.len(), 20, "CSV line {l}");
+            assert_eq!(f.len(), CSV_FIELDS, "CSV line {l}");
             let x = |i: usize| -> f64 { f[i].parse().expect("number in the CSV") };
             let cf = Means {
-                lift: x(5),
-                thrust: x(7),
-                glide_thrust: x(9),
-                power: x(11),
-            };
-            let vlm = Means {
                 lift: x(6),
                 thrust: x(8),
                 glide_thrust: x(10),
                 power: x(12),
             };
+            let vlm = Means {
+                lift: x(7),
+                thrust: x(9),
+                glide_thrust: x(11),
+                power: x(13),
+            };
+            let corr = Means {
+                lift: x(21),
+                thrust: x(22),
+                glide_thrust: x(23),
+                power: x(24),
+            };
             let row = Row {
                 a: x(0),
-                omega: x(1),
-                kappa: x(2),
-                cycles: f[3].parse().expect("cycles"),
+                phi: x(1),
+                omega: x(2),
+                kappa: x(3),
+                cycles: f[4].parse().expect("cycles"),
                 cf,
+                corr,
                 vlm,
-                d: [x(15), x(16), x(17), x(18)],
+                d: [x(16), x(17), x(18), x(19)],
+                dc: [x(26), x(27), x(28), x(29)],
             };
-            (row, [x(13), x(14)])
+            (row, [x(14), x(15), x(25)])
         })
         .collect()
+}
+
+/// The largest |ΔL|, |ΔT| (of max(|P|, |T_f|)) and |ΔP| of `model` over the
+/// goal region, with the VLM values of `rows`, and where each is reached.
+fn goal_maxima(rows: &[Row], model: Model) -> [(f64, String); 3] {
+    let mut m: [(f64, String); 3] = Default::default();
+    for r in rows.iter().filter(|r| r.in_goal_region()) {
+        let kin = wingbeat(r.phi, r.omega, r.kappa, ALPHA);
+        let d = differences(&model_means(r.a, &kin, model), &r.vlm, true);
+        for i in 0..3 {
+            if d[i].abs() > m[i].0 {
+                m[i] = (
+                    d[i].abs(),
+                    format!(
+                        "A = {}, Φ = {}, ω = {}, κ = {}: {:+.1}",
+                        r.a, r.phi, r.omega, r.kappa, d[i]
+                    ),
+                );
+            }
+        }
+    }
+    m
 }
 
 fn markdown(rows: &[Row]) -> String {
@@ -347,31 +490,72 @@ fn markdown(rows: &[Row]) -> String {
 Generated by `tests/vlm_validation.rs` (`FLAPLINE_REGENERATE_VALIDATION=1 \
 cargo test --test vlm_validation`); the test fails when the code no longer \
 gives these numbers. Raw values in `vlm_closed_form.csv`.\n\n\
-Wingbeat: MODEL.md's standard wingbeat, tethered, flap amplitude Φ = {PHI} rad, \
-mean root twist ᾱ_g0 = {ALPHA} rad, twist ratio κ, no mean twist gradient, \
-flap angle or sweep. Right wing, cycle means.\n\n\
+Wingbeat: MODEL.md's standard wingbeat, tethered, flap amplitude Φ = {PHI} rad \
+(and {PHI_LARGE} rad in the last block), mean root twist ᾱ_g0 = {ALPHA} rad, \
+twist ratio κ, no mean twist gradient, flap angle or sweep. Right wing, cycle means.\n\n\
 VLM: small-amplitude geometry, {nc} × {ns} panels (cosine spacing), {spc} \
-steps per cycle, means over the last of 2 (ω ≤ 0.5), 3 (ω = 1) or 4 (ω = 2) \
+steps per cycle, means over the last of 2 (ω ≤ 0.5), 3 (ω = 1) or 4 (ω = 1.5, 2) \
 cycles from an impulsive start. Refining to 12 × 48 panels or to 80 steps \
 per cycle moves the VLM's mean lift by at most 0.04 %, its flapping thrust \
 and power by at most 1.2 % and its η by at most 0.25 % (checked at the \
-grid's corners).\n\n\
-Δ = (closed form − VLM)/|VLM|, in %. ΔT is the flapping thrust ⟨T⟩ − T_glide. \
-η = (⟨T⟩ − T_glide)/⟨P⟩ in both models; the VLM's T_glide is the near-field \
-thrust of a steady VLM run on the same mesh at the mean angles. k0 = 4ω/(πA) \
-is the reduced frequency on the root semichord. The last column is ✓ when \
-every |Δ| ≤ {WITHIN} %, else it names the loads beyond.\n"
+grid's corners at Φ = 0.2; the Φ = 0.35, ω = 1.5 corner is checked by the \
+same test).\n\n\
+Δ = (model − VLM)/|VLM|, in %. ΔT is the flapping thrust ⟨T⟩ − T_glide; in \
+the paper's columns relative to the VLM's |⟨T⟩ − T_glide|, in the corrected \
+columns (ΔT*) relative to max(|⟨P⟩|, |⟨T⟩ − T_glide|) of the VLM, issue #12's \
+measure. η = (⟨T⟩ − T_glide)/⟨P⟩ in every model; the VLM's T_glide is the \
+near-field thrust of a steady VLM run on the same mesh at the mean angles. \
+k0 = 4ω/(πA) is the reduced frequency on the root semichord. \"paper\" is \
+✓ when every |Δ| ≤ {WITHIN} %, else it names the loads beyond; \"corrected\" \
+is ✓ when |ΔL| ≤ {} %, |ΔT*| ≤ {} % and |ΔP| ≤ {} % (issue #12's goals), else \
+it names the loads beyond.\n",
+        GOAL[0], GOAL[1], GOAL[2]
     );
     let _ = writeln!(
         s,
-        "| A | ω | κ | k0 | ΔL % | ΔT % | ΔP % | Δη % | within {WITHIN} % |"
+        "## Largest differences over the goal region (ω = {}–{}, every A, κ, Φ)\n",
+        GOAL_OMEGA.0, GOAL_OMEGA.1
     );
-    let _ = writeln!(s, "|---:|---:|---:|---:|---:|---:|---:|---:|:---|");
-    for r in rows {
+    let _ = writeln!(
+        s,
+        "| model | max \\|ΔL\\| % | max \\|ΔT*\\| % | max \\|ΔP\\| % |"
+    );
+    let _ = writeln!(s, "|:---|:---|:---|:---|");
+    for (name, model) in [
+        ("paper", Model::Paper),
+        ("finite chord only", corrected(true, false, false)),
+        ("finite amplitude only", corrected(false, true, false)),
+        ("shed wake only", corrected(false, false, true)),
+        ("corrected (all three)", Model::Corrected(Corrections::ALL)),
+    ] {
+        let m = goal_maxima(rows, model);
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {:.3} | {:+.1} | {:+.1} | {:+.1} | {:+.1} | {} |",
+            "| {name} | {:.1} ({}) | {:.1} ({}) | {:.1} ({}) |",
+            m[0].0, m[0].1, m[1].0, m[1].1, m[2].0, m[2].1
+        );
+    }
+    let _ = writeln!(s, "\n## Every case\n");
+    let _ = writeln!(
+        s,
+        "| A | Φ | ω | κ | k0 | ΔL % | ΔT % | ΔP % | Δη % | paper within {WITHIN} % | ΔL corr % | ΔT* corr % | ΔP corr % | Δη corr % | corrected within goal |"
+    );
+    let _ = writeln!(
+        s,
+        "|---:|---:|---:|---:|---:|---:|---:|---:|---:|:---|---:|---:|---:|---:|:---|"
+    );
+    for r in rows {
+        let b = r.beyond_goal();
+        let mark = if b.is_empty() {
+            "✓".to_string()
+        } else {
+            format!("✗ {}", b.join(" "))
+        };
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {:.3} | {:+.1} | {:+.1} | {:+.1} | {:+.1} | {} | {:+.1} | {:+.1} | {:+.1} | {:+.1} | {} |",
             r.a,
+            r.phi,
             r.omega,
             r.kappa,
             r.reduced_frequency(),
@@ -379,7 +563,12 @@ every |Δ| ≤ {WITHIN} %, else it names the loads beyond.\n"
             r.d[1],
             r.d[2],
             r.d[3],
-            r.mark()
+            r.mark(),
+            r.dc[0],
+            r.dc[1],
+            r.dc[2],
+            r.dc[3],
+            mark
         );
     }
     s
@@ -392,7 +581,7 @@ fn close(a: f64, b: f64, rel: f64) -> bool {
 
 fn find(rows: &[Row], a: f64, omega: f64, kappa: f64) -> &Row {
     rows.iter()
-        .find(|r| r.a == a && r.omega == omega && r.kappa == kappa)
+        .find(|r| r.phi == PHI && r.a == a && r.omega == omega && r.kappa == kappa)
         .expect("case in the grid")
 }
 
@@ -422,7 +611,7 @@ fn validation_table() {
         println!("wrote {} and {}", csv_path.display(), md_path.display());
     } else {
         let msg = "missing: run with FLAPLINE_REGENERATE_VALIDATION=1";
-        let (stored, eta): (Vec<Row>, Vec<[f64; 2]>) =
+        let (stored, eta): (Vec<Row>, Vec<[f64; 3]>) =
             parse_csv(&std::fs::read_to_string(&csv_path).expect(msg))
                 .into_iter()
                 .unzip();
@@ -435,10 +624,13 @@ fn validation_table() {
         // cycle moves values by ~1e-3).
         assert_eq!(stored.len(), rows.len(), "cases in the stored CSV");
         for ((s, r), e) in stored.iter().zip(&rows).zip(&eta) {
-            let case = format!("A = {}, ω = {}, κ = {}", r.a, r.omega, r.kappa);
+            let case = format!(
+                "A = {}, Φ = {}, ω = {}, κ = {}",
+                r.a, r.phi, r.omega, r.kappa
+            );
             assert_eq!(
-                (s.a, s.omega, s.kappa, s.cycles),
-                (r.a, r.omega, r.kappa, r.cycles),
+                (s.a, s.phi, s.omega, s.kappa, s.cycles),
+                (r.a, r.phi, r.omega, r.kappa, r.cycles),
                 "{case}"
             );
             for (x, y) in [
@@ -452,10 +644,15 @@ fn validation_table() {
                 (s.vlm.power, r.vlm.power),
                 (e[0], r.cf.efficiency()),
                 (e[1], r.vlm.efficiency()),
+                (s.corr.lift, r.corr.lift),
+                (s.corr.thrust, r.corr.thrust),
+                (s.corr.glide_thrust, r.corr.glide_thrust),
+                (s.corr.power, r.corr.power),
+                (e[2], r.corr.efficiency()),
             ] {
                 assert!(close(y, x, 1e-8), "{case}: fresh {y} vs stored {x}");
             }
-            for (x, y) in s.d.iter().zip(r.d) {
+            for (x, y) in s.d.iter().chain(&s.dc).zip(r.d.iter().chain(&r.dc)) {
                 assert!((x - y).abs() <= 1e-6, "{case}: Δ fresh {y} vs stored {x}");
             }
         }
@@ -483,7 +680,7 @@ fn check_physics(rows: &[Row]) {
         // angle, ⟨cos ϕ⟩ = 1 − Φ²/4 (second order in Φ: the VLM keeps it,
         // the closed form drops it). Measured within 0.005 points of that;
         // allowed 0.05 (the residual unsteadiness at k0 = 0.02, and Φ⁴).
-        let kin = wingbeat(w0, 0.0, ALPHA);
+        let kin = wingbeat(PHI, w0, 0.0, ALPHA);
         let cfg = vlm_config(a, w0, MESH, cycles(w0));
         let steady = vlm_glide(&cfg, &kin).mean.lift;
         let cf = closed_form(a, &kin).lift;
@@ -511,7 +708,7 @@ fn check_physics(rows: &[Row]) {
         let spread = |wmax: f64| {
             let v: Vec<f64> = rows
                 .iter()
-                .filter(|r| r.a == a && r.omega <= wmax)
+                .filter(|r| r.phi == PHI && r.a == a && r.omega <= wmax)
                 .map(|r| r.d[0])
                 .collect();
             let (lo, hi) = v
@@ -547,8 +744,9 @@ fn check_physics(rows: &[Row]) {
                 t[2..].windows(2).all(|w| w[1] > w[0]),
                 "A = {a}, κ = {k}: |ΔT| {t:?}"
             );
+            let last = OMEGA.len() - 1;
             assert!(
-                t[4] > WITHIN.max(t[2]) && p[4] > WITHIN.max(p[2]),
+                t[last] > WITHIN.max(t[2]) && p[last] > WITHIN.max(p[2]),
                 "A = {a}, κ = {k}"
             );
             // 3. In between, the efficiency, a ratio in which the lifting-
@@ -585,6 +783,42 @@ fn check_physics(rows: &[Row]) {
     // (k0 = 0.21) for the rigid wing.
     let p = |a| find(rows, a, 2.0, 0.0).d[2].abs();
     assert!(p(6.0) > p(12.0), "{} {}", p(6.0), p(12.0));
+    check_corrected(rows);
+}
+
+/// What the corrected model must show against the same VLM (issue #12).
+fn check_corrected(rows: &[Row]) {
+    for r in rows {
+        let case = format!(
+            "A = {}, Φ = {}, ω = {}, κ = {}",
+            r.a, r.phi, r.omega, r.kappa
+        );
+        // 6. Mean lift: the finite-chord and finite-amplitude corrections
+        // bring it within the goal of 4 % everywhere (measured at most
+        // 3.1 %, at A = 6: Jones' E accounts for about half of the lattice's
+        // deficit there), and closer than the paper in every case.
+        assert!(r.dc[0].abs() <= GOAL[0], "{case}: ΔL {}", r.dc[0]);
+        assert!(r.dc[0].abs() < r.d[0].abs(), "{case}");
+        // 7. Power: closer than the paper in every case of the goal region
+        // (and below ω = 0.25) except at κ = 0.9 and ω ≥ 1.5, where the
+        // twist of ±κΦω at the tip (up to 0.47 rad) leaves the small angles
+        // that both closed forms assume.
+        if r.kappa < 0.9 || r.omega < 1.5 {
+            assert!(
+                r.dc[2].abs() < r.d[2].abs(),
+                "{case}: ΔP {} vs {}",
+                r.dc[2],
+                r.d[2]
+            );
+        }
+        // 8. With κ ≤ 0.5 in the goal region: |ΔP| ≤ 7 % and |ΔT*| ≤ 14 %
+        // (measured 6.5 % and 13.7 %, both at A = 6, ω = 1.5, κ = 0: the
+        // lag on the mean chord over-corrects the rigid wing a little).
+        if r.in_goal_region() && r.kappa <= 0.5 {
+            assert!(r.dc[2].abs() <= 7.0, "{case}: ΔP {}", r.dc[2]);
+            assert!(r.dc[1].abs() <= 14.0, "{case}: ΔT* {}", r.dc[1]);
+        }
+    }
 }
 
 #[test]
@@ -600,7 +834,7 @@ fn low_frequency_efficiency_gap_is_second_order_in_the_mean_angle() {
     let (a, omega, kappa) = (6.0, 0.1, 0.9);
     let cfg = vlm_config(a, omega, MESH, cycles(omega));
     let at = |alpha: f64| {
-        let kin = wingbeat(omega, kappa, alpha);
+        let kin = wingbeat(PHI, omega, kappa, alpha);
         (closed_form(a, &kin), vlm(&cfg, &kin))
     };
     let (cf0, v0) = at(0.0);
@@ -632,13 +866,14 @@ fn table_discretisation_is_converged() {
         println!("skipped: set VLM_HEAVY=1");
         return;
     }
-    for (a, omega, kappa) in [
-        (6.0, 2.0, 0.0),
-        (12.0, 2.0, 0.9),
-        (6.0, 0.1, 0.0),
-        (12.0, 0.1, 0.9),
+    for (a, phi, omega, kappa) in [
+        (6.0, PHI, 2.0, 0.0),
+        (12.0, PHI, 2.0, 0.9),
+        (6.0, PHI, 0.1, 0.0),
+        (12.0, PHI, 0.1, 0.9),
+        (6.0, PHI_LARGE, 1.5, 0.0),
     ] {
-        let kin = wingbeat(omega, kappa, ALPHA);
+        let kin = wingbeat(phi, omega, kappa, ALPHA);
         let cyc = cycles(omega);
         let run = |mesh, cyc| vlm(&vlm_config(a, omega, mesh, cyc), &kin);
         let q = |m: Means| [m.lift, m.flap_thrust(), m.power, m.efficiency()];
@@ -656,7 +891,7 @@ fn table_discretisation_is_converged() {
                 .map(|(f, b)| 100.0 * (f / b - 1.0))
                 .collect();
             println!(
-                "A = {a}, ω = {omega}, κ = {kappa}, {mesh:?}, {cyc} cycles: \
+                "A = {a}, Φ = {phi}, ω = {omega}, κ = {kappa}, {mesh:?}, {cyc} cycles: \
                  change of L, T_f, P, η {change:.3?} %"
             );
             assert!(change[0].abs() < 0.2, "{mesh:?}: {change:?}");
