@@ -5,6 +5,7 @@
 //! `FLAPLINE_REGENERATE_GOLDEN=1 cargo test --test golden`, and explain the
 //! change in the commit message.
 
+use flapline::corrections::{Corrections, Model};
 use flapline::flight::{self, Bird, Flight, Mode, Stroke};
 use flapline::presets;
 use serde_json::{json, Value};
@@ -17,14 +18,17 @@ fn bird(id: &str) -> (Bird, f64) {
     (b, p.frequency_hz())
 }
 
-fn performance(id: &str, mode: Mode) -> Value {
+fn performance(id: &str, mode: Mode, model: Model) -> Value {
     let (b, f) = bird(id);
     let stroke = Stroke {
         frequency_hz: f,
         twist_ratio: 0.5,
         ..Default::default()
     };
-    let fl = Flight::new(b, stroke, flight::RHO_SEA_LEVEL, mode).unwrap();
+    let fl = Flight::new(b, stroke, flight::RHO_SEA_LEVEL, mode)
+        .unwrap()
+        .with_model(model)
+        .unwrap();
     let speeds: Vec<f64> = (0..25).map(|k| 4.0 + k as f64).collect();
     let trims: Vec<Value> = speeds
         .iter()
@@ -42,7 +46,7 @@ fn performance(id: &str, mode: Mode) -> Value {
         })
         .collect();
     let e = fl.envelope();
-    json!({
+    let mut v = json!({
         "preset": id,
         "mode": format!("{mode:?}"),
         "trims": trims,
@@ -51,7 +55,12 @@ fn performance(id: &str, mode: Mode) -> Value {
         "minPowerSpeed": e.min_power_speed,
         "maxRangeSpeed": e.max_range_speed,
         "bestClimb": e.best_climb.map(|c| json!([c.rate, c.speed])),
-    })
+    });
+    // The paper's files predate the model switch and stay as they were.
+    if model != Model::Paper {
+        v["model"] = json!(model.name());
+    }
+    v
 }
 
 /// Numbers agree to 1e-9 relative (solver tolerances are 1e-10 and
@@ -89,10 +98,22 @@ fn same(a: &Value, b: &Value, path: &str) {
 fn golden_performance() {
     let regenerate = std::env::var_os("FLAPLINE_REGENERATE_GOLDEN").is_some();
     for id in ["rock_pigeon", "herring_gull"] {
-        for mode in [Mode::Tethered, Mode::Free] {
-            let now = performance(id, mode);
+        for (mode, model) in [
+            (Mode::Tethered, Model::Paper),
+            (Mode::Free, Model::Paper),
+            (Mode::Tethered, Model::Corrected(Corrections::ALL)),
+            (Mode::Free, Model::Corrected(Corrections::ALL)),
+        ] {
+            let now = performance(id, mode, model);
             let dir = format!("{}/tests/golden", env!("CARGO_MANIFEST_DIR"));
-            let path = format!("{dir}/{}", format!("{id}_{mode:?}.json").to_lowercase());
+            let suffix = match model {
+                Model::Paper => String::new(),
+                m => format!("_{}", m.name()),
+            };
+            let path = format!(
+                "{dir}/{}",
+                format!("{id}_{mode:?}{suffix}.json").to_lowercase()
+            );
             if regenerate {
                 std::fs::create_dir_all(&dir).unwrap();
                 std::fs::write(&path, serde_json::to_string_pretty(&now).unwrap() + "\n").unwrap();

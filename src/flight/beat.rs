@@ -8,7 +8,7 @@ use super::{Flight, Mode, Trim};
 use crate::error::Error;
 use crate::free_flight::{self, Response};
 use crate::kinematics::WingState;
-use crate::wingbeat::{self, Cycle, Kinematics, Signal};
+use crate::wingbeat::{Cycle, Kinematics, Signal};
 
 /// Loads of both wings: lift [N], thrust [N], power [W].
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -108,7 +108,7 @@ impl Flight {
             });
         }
         let (kin, response) = self.trimmed_kinematics(t);
-        let cycle = wingbeat::analyse(&self.wing, &kin);
+        let cycle = crate::corrections::analyse(&self.wing, &kin, self.model);
         let v = t.speed;
         // One wing's ρSv² and ρSv³ to both wings' N and W.
         let scale = super::si_scale(self.density, self.bird.wing_area_m2, v);

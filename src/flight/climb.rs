@@ -26,8 +26,8 @@ impl Flight {
     /// limit binds. None if even gliding stalls the wing at this speed.
     pub fn climb(&self, v: f64) -> Option<Climb> {
         match self.mode {
-            Mode::Tethered => self.climb_tethered(v),
-            Mode::Free => self.climb_general(v),
+            Mode::Tethered if self.tethered_closed_form() => self.climb_tethered(v),
+            _ => self.climb_general(v),
         }
     }
 

@@ -38,6 +38,7 @@ pub use envelope::{BestClimb, Envelope, LimitedSpeed};
 pub use range::{Range, RangePoint};
 pub use trim::{trim_warnings, NoTrim, Trim};
 
+use crate::corrections::{self, Model};
 use crate::error::Error;
 use crate::free_flight::{self, Body};
 use crate::lifting_line::{var, Wing};
@@ -60,6 +61,8 @@ pub struct Flight {
     stroke: Stroke,
     density: f64,
     mode: Mode,
+    /// The aerodynamic model of every cycle analysis.
+    model: Model,
     wing: Wing,
     /// Semi-span s [m].
     semi_span: f64,
@@ -91,6 +94,7 @@ impl Flight {
             stroke,
             density,
             mode,
+            model: Model::Paper,
             semi_span: 0.5 * bird.wing_span_m,
             one_wing: 0.5 * bird.wing_area_m2,
             weight: bird.mass_kg * G,
@@ -120,6 +124,34 @@ impl Flight {
     /// The flight mode.
     pub fn mode(&self) -> Mode {
         self.mode
+    }
+
+    /// The aerodynamic model.
+    pub fn model(&self) -> Model {
+        self.model
+    }
+
+    /// The same bird with another aerodynamic model: the wing (and the
+    /// coefficients read off it) rebuilt for it.
+    pub fn with_model(&self, model: Model) -> Result<Flight, Error> {
+        if model == self.model {
+            return Ok(self.clone());
+        }
+        let wing = corrections::wing(self.wing.aspect_ratio(), model)?;
+        let lift = &wing.forms().lift.0[var::ONE];
+        Ok(Flight {
+            model,
+            lift_per_alpha: (2.0 * lift[var::ALPHA0], 2.0 * lift[var::ALPHA1]),
+            tethered: Tethered::new(&wing, self.stroke.twist_ratio),
+            wing,
+            ..self.clone()
+        })
+    }
+
+    /// Whether the tethered closed forms (⟨T⟩ = T_glide + c_T·(Φω)², the
+    /// lift independent of Φ) hold: tethered flight with a quadratic model.
+    fn tethered_closed_form(&self) -> bool {
+        self.mode == Mode::Tethered && self.model.is_quadratic()
     }
 
     /// The same bird with another twist ratio κ, reusing the wing (whose
@@ -244,10 +276,10 @@ impl Flight {
     fn cycle(&self, omega: f64, alpha0: f64, phi: f64) -> wingbeat::Cycle {
         let kin = self.wingbeat(omega, alpha0, phi).kinematics();
         match self.mode {
-            Mode::Tethered => wingbeat::analyse(&self.wing, &kin),
+            Mode::Tethered => corrections::analyse(&self.wing, &kin, self.model),
             Mode::Free => {
                 let (_, free) = free_flight::respond(&self.wing, &self.body(), &kin);
-                wingbeat::analyse(&self.wing, &free)
+                corrections::analyse(&self.wing, &free, self.model)
             }
         }
     }

@@ -120,7 +120,7 @@ impl Flight {
     /// Trim at speed v [m/s] and climb angle γ [rad], or why there is none.
     pub fn trim(&self, v: f64, gamma: f64) -> Result<Trim, NoTrim> {
         let (lift, thrust) = self.requirements(v, gamma);
-        let alpha0 = self.mean_alpha0(lift);
+        let mut alpha0 = self.mean_alpha0(lift);
         let omega = self.omega(v);
         let t_glide = self.glide_thrust(alpha0);
         let rho_sv3 = self.density * self.one_wing * v.powi(3);
@@ -134,7 +134,7 @@ impl Flight {
             max_alpha: MaxAlpha,
         }
         let c = match self.mode {
-            Mode::Tethered => {
+            Mode::Tethered if self.tethered_closed_form() => {
                 // ⟨T⟩ = T_glide + c_T·(Φω)², exactly (no cross terms between
                 // the mean and the first harmonic).
                 if self.tethered.thrust.is_nan() || self.tethered.thrust <= 0.0 {
@@ -167,29 +167,9 @@ impl Flight {
                     },
                 }
             }
-            Mode::Free => {
-                // ⟨T⟩ is exactly quadratic in Φ: fit it from three cycles.
-                let t0 = self.cycle(omega, alpha0, 0.0).mean.thrust;
-                let tp = self.cycle(omega, alpha0, 1.0).mean.thrust;
-                let tm = self.cycle(omega, alpha0, -1.0).mean.thrust;
-                let (c2, c1, c0) = (0.5 * (tp + tm) - t0, 0.5 * (tp - tm), t0 - thrust);
-                let disc = c1 * c1 - 4.0 * c2 * c0;
-                if c2.is_nan() || c2 <= 0.0 {
-                    return Err(NoTrim::NoThrust);
-                }
-                // No real root: less thrust is needed than any amplitude
-                // gives (a descent steeper than the glide).
-                if disc.is_nan() || disc < 0.0 {
-                    return Err(NoTrim::SteeperThanGlide);
-                }
-                let phi = (-c1 + disc.sqrt()) / (2.0 * c2);
-                if phi.is_nan() || phi < 0.0 {
-                    return Err(NoTrim::SteeperThanGlide);
-                }
-                if phi.is_nan() || phi > wingbeat::FLAP_AMPLITUDE_MAX {
-                    return Err(NoTrim::Amplitude(phi));
-                }
-                let c = self.cycle(omega, alpha0, phi);
+            _ => {
+                let (a0, phi, c) = self.trim_general(omega, alpha0, lift, thrust)?;
+                alpha0 = a0;
                 Cycle {
                     phi,
                     power: c.mean.power,
@@ -215,6 +195,76 @@ impl Flight {
         })
     }
 }
+
+impl Flight {
+    /// Trim by cycle analyses: free flight, or a model whose means are not
+    /// the paper's quadratic forms (the corrected model). Returns ᾱ_g0, Φ
+    /// and the trimmed cycle.
+    ///
+    /// ⟨T⟩ is fitted as a quadratic in Φ from three cycles (exact for the
+    /// paper's model, where it is quadratic). For the corrected model the
+    /// mean lift also depends on Φ (the flap tilts it, by about Φ²/4) and
+    /// ⟨T⟩ is quadratic only to leading order, so α0 and Φ are then refined
+    /// in turn: α0 by the lift's slope per α0 of the quasi-steady wing, Φ by
+    /// the fitted curvature; each step shrinks the error by a factor of
+    /// order Φ²/4, converged to 1e-13 in a few steps.
+    fn trim_general(
+        &self,
+        omega: f64,
+        alpha0: f64,
+        lift: f64,
+        thrust: f64,
+    ) -> Result<(f64, f64, wingbeat::Cycle), NoTrim> {
+        let t0 = self.cycle(omega, alpha0, 0.0).mean.thrust;
+        let tp = self.cycle(omega, alpha0, 1.0).mean.thrust;
+        let tm = self.cycle(omega, alpha0, -1.0).mean.thrust;
+        let (c2, c1, c0) = (0.5 * (tp + tm) - t0, 0.5 * (tp - tm), t0 - thrust);
+        let disc = c1 * c1 - 4.0 * c2 * c0;
+        if c2.is_nan() || c2 <= 0.0 {
+            return Err(NoTrim::NoThrust);
+        }
+        // No real root: less thrust is needed than any amplitude gives (a
+        // descent steeper than the glide).
+        if disc.is_nan() || disc < 0.0 {
+            return Err(NoTrim::SteeperThanGlide);
+        }
+        let mut phi = (-c1 + disc.sqrt()) / (2.0 * c2);
+        if phi.is_nan() || phi < 0.0 {
+            return Err(NoTrim::SteeperThanGlide);
+        }
+        if phi > wingbeat::FLAP_AMPLITUDE_MAX {
+            return Err(NoTrim::Amplitude(phi));
+        }
+        let mut alpha0 = alpha0;
+        let mut c = self.cycle(omega, alpha0, phi);
+        if self.model.is_quadratic() {
+            return Ok((alpha0, phi, c));
+        }
+        // Lift per α0 of one wing [ρSv²/rad].
+        let slope = 0.5 * self.lift_per_alpha.0;
+        for _ in 0..ITERATIONS {
+            let d_alpha = (lift - c.mean.lift) / slope;
+            // ⟨T⟩ ≈ c0' + c1·Φ + c2·Φ² near the root: dT/dΦ = c1 + 2c2Φ.
+            let d_phi = (thrust - c.mean.thrust) / (c1 + 2.0 * c2 * phi);
+            alpha0 += d_alpha;
+            phi += d_phi;
+            if phi.is_nan() || phi < 0.0 {
+                return Err(NoTrim::SteeperThanGlide);
+            }
+            if phi > wingbeat::FLAP_AMPLITUDE_MAX {
+                return Err(NoTrim::Amplitude(phi));
+            }
+            c = self.cycle(omega, alpha0, phi);
+            if d_alpha.abs() < 1e-13 && d_phi.abs() < 1e-13 * phi.max(1.0) {
+                break;
+            }
+        }
+        Ok((alpha0, phi, c))
+    }
+}
+
+/// Largest number of refinement steps of [`Flight::trim_general`].
+const ITERATIONS: usize = 40;
 
 /// Validity and limit warnings for one trimmed state.
 pub fn trim_warnings(flight: &Flight, t: &Trim) -> Warnings {

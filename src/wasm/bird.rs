@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
 use super::{from_js, js_err, to_js};
+use crate::corrections::{Corrections, Model};
 use crate::error::Error;
 use crate::flight::{self, Bird, BirdSpec, Flight, Mode, ProfileDrag, Stroke};
 use crate::physiology::BirdType;
@@ -154,6 +155,9 @@ export interface AirInput {
 
 /** Tethered: body held fixed. Free: body heaves and pitches. */
 export type FlightMode = "tethered" | "free";
+
+/** The aerodynamic model: "paper" is Iosilevskii's (2014) closed form exactly (the default); "corrected" adds Jones' finite-chord lift slope, the flap angle's tilt of lift and induced drag, and Theodorsen's shed-wake lag (README, "The corrected model"). */
+export type AeroModel = "paper" | "corrected";
 
 /** A bird with every omitted field filled by its default; the wingbeat (whose frequency sets the muscle power) and the air (for the predicted frequency) are optional. */
 export function resolveBird(bird: BirdInput, wingbeat?: StrokeInput, air?: AirInput): Bird;
@@ -364,6 +368,24 @@ pub(super) enum ModeInput {
     Free,
 }
 
+/// JS aerodynamic model.
+#[derive(Debug, Deserialize, Clone, Copy, Default, PartialEq, Eq)]
+#[serde(rename_all = "camelCase")]
+pub(super) enum ModelInput {
+    #[default]
+    Paper,
+    Corrected,
+}
+
+impl From<ModelInput> for Model {
+    fn from(m: ModelInput) -> Model {
+        match m {
+            ModelInput::Paper => Model::Paper,
+            ModelInput::Corrected => Model::Corrected(Corrections::ALL),
+        }
+    }
+}
+
 impl From<ModeInput> for Mode {
     fn from(m: ModeInput) -> Mode {
         match m {
@@ -411,6 +433,17 @@ pub(super) fn flight_model(
 ) -> Result<Flight, Error> {
     let (bird, stroke, density) = resolve(bird, stroke, air)?;
     Flight::new(bird, stroke, density, mode.into())
+}
+
+/// [`flight_model`] with the aerodynamic model `model`.
+pub(super) fn flight_model_of(
+    bird: &BirdInput,
+    stroke: &StrokeInput,
+    air: &AirInput,
+    mode: ModeInput,
+    model: ModelInput,
+) -> Result<Flight, Error> {
+    flight_model(bird, stroke, air, mode)?.with_model(model.into())
 }
 
 #[derive(Debug, Serialize)]

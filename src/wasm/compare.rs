@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
-use super::bird::{flight_model, AirInput, BirdInput, ModeInput, StrokeInput};
+use super::bird::{flight_model_of, AirInput, BirdInput, ModeInput, ModelInput, StrokeInput};
 use super::performance::{speed_grid, SpeedGrid};
 use super::{from_js, js_err, to_js};
 use crate::error::Error;
@@ -31,6 +31,8 @@ export interface ComparePowerCurvesInput {
   models?: PowerModelName[];
   /** Mode of the closed form. Default "tethered". */
   mode?: FlightMode;
+  /** The aerodynamic model; default "paper". */
+  model?: AeroModel;
 }
 
 /** One model's power curve and characteristic speeds (solved; power only, no stall limit). */
@@ -96,6 +98,8 @@ struct CompareInput {
     models: Option<Vec<String>>,
     #[serde(default)]
     mode: ModeInput,
+    #[serde(default)]
+    model: ModelInput,
 }
 
 const NAMES: [&str; 3] = ["closedForm", "pennycuick2008", "kleinHeerenbrink2015"];
@@ -217,7 +221,7 @@ pub fn compare_power_curves(
             }));
         }
     }
-    let f = flight_model(&i.bird, &i.wingbeat, &i.air, i.mode).map_err(js_err)?;
+    let f = flight_model_of(&i.bird, &i.wingbeat, &i.air, i.mode, i.model).map_err(js_err)?;
     let speeds = speed_grid(&i.speeds, &f, &f.envelope())?;
     let want = |n: &str| names.iter().any(|x| x == n);
     let run = |m: &dyn Fn() -> Curve, ignores: &[&'static str]| CurveOutput::new(m(), ignores);

@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
-use super::bird::{flight_model, AirInput, BirdInput, ModeInput, StrokeInput};
+use super::bird::{flight_model_of, AirInput, BirdInput, ModeInput, ModelInput, StrokeInput};
 use super::{from_js, js_err, to_js, whole_number};
 use crate::error::check;
 use crate::flight::{self, Cost, Envelope, Flight, Limit, LimitedSpeed};
@@ -71,6 +71,8 @@ export interface PerformanceInput {
   speeds?: SpeedGrid;
   /** Default "tethered". */
   mode?: FlightMode;
+  /** The aerodynamic model; default "paper". */
+  model?: AeroModel;
 }
 
 /** Performance curves over the speed grid, and the characteristic speeds (solved, not read off the grid). Array entries are null where no trim exists. */
@@ -177,6 +179,8 @@ struct PerformanceInput {
     speeds: Option<SpeedGrid>,
     #[serde(default)]
     mode: ModeInput,
+    #[serde(default)]
+    model: ModelInput,
 }
 
 /// JS output of a speed and its limit.
@@ -320,7 +324,7 @@ pub fn flight_performance(
     #[wasm_bindgen(unchecked_param_type = "PerformanceInput")] input: JsValue,
 ) -> Result<JsValue, JsError> {
     let i: PerformanceInput = from_js("flightPerformance(input)", input)?;
-    let f = flight_model(&i.bird, &i.wingbeat, &i.air, i.mode).map_err(js_err)?;
+    let f = flight_model_of(&i.bird, &i.wingbeat, &i.air, i.mode, i.model).map_err(js_err)?;
     let env = f.envelope();
     let speeds = speed_grid(&i.speeds, &f, &env)?;
     let count = speeds.len();

@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
-use super::bird::{flight_model, AirInput, BirdInput, ModeInput, StrokeInput};
+use super::bird::{flight_model_of, AirInput, BirdInput, ModeInput, ModelInput, StrokeInput};
 use super::{from_js, js_err, to_js};
 use crate::error::Error;
 use crate::flight::{self, Flight, Mode, Trim};
@@ -26,6 +26,8 @@ export interface TrimInput {
   climbAngle?: number;
   /** Default "tethered". */
   mode?: FlightMode;
+  /** The aerodynamic model; default "paper". */
+  model?: AeroModel;
 }
 
 /** A trimmed flight state. */
@@ -70,6 +72,8 @@ export interface CompareModesInput {
   speed: number;
   /** Flight-path angle [rad]. Default 0. */
   climbAngle?: number;
+  /** The aerodynamic model; default "paper". */
+  model?: AeroModel;
 }
 
 /** Tethered and free flight at one speed, and how they differ. */
@@ -138,6 +142,8 @@ struct TrimInput {
     climb_angle: f64,
     #[serde(default)]
     mode: ModeInput,
+    #[serde(default)]
+    model: ModelInput,
 }
 
 /// Trim one wing state, or say why none exists.
@@ -156,7 +162,7 @@ pub fn trim(
     #[wasm_bindgen(unchecked_param_type = "TrimInput")] input: JsValue,
 ) -> Result<JsValue, JsError> {
     let i: TrimInput = from_js("trim(input)", input)?;
-    let f = flight_model(&i.bird, &i.wingbeat, &i.air, i.mode).map_err(js_err)?;
+    let f = flight_model_of(&i.bird, &i.wingbeat, &i.air, i.mode, i.model).map_err(js_err)?;
     let t = trim_at(&f, i.speed, i.climb_angle).map_err(js_err)?;
     to_js(&TrimOutput::new(&f, &t))
 }
@@ -172,6 +178,8 @@ struct CompareInput {
     speed: f64,
     #[serde(default)]
     climb_angle: f64,
+    #[serde(default)]
+    model: ModelInput,
 }
 
 #[derive(Debug, Serialize)]
@@ -190,7 +198,8 @@ pub fn compare_modes(
     #[wasm_bindgen(unchecked_param_type = "CompareModesInput")] input: JsValue,
 ) -> Result<JsValue, JsError> {
     let i: CompareInput = from_js("compareModes(input)", input)?;
-    let ft = flight_model(&i.bird, &i.wingbeat, &i.air, ModeInput::Tethered).map_err(js_err)?;
+    let ft = flight_model_of(&i.bird, &i.wingbeat, &i.air, ModeInput::Tethered, i.model)
+        .map_err(js_err)?;
     let ff = ft.with_mode(Mode::Free);
     let t = trim_at(&ft, i.speed, i.climb_angle).map_err(js_err)?;
     let fr = trim_at(&ff, i.speed, i.climb_angle).map_err(js_err)?;

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
-use super::bird::{flight_model, AirInput, BirdInput, ModeInput, StrokeInput};
+use super::bird::{flight_model_of, AirInput, BirdInput, ModeInput, ModelInput, StrokeInput};
 use super::fail::{Fail, Value};
 use super::performance::{limited, LimitedSpeedOutput};
 use super::{from_js, js_err, to_js};
@@ -23,6 +23,8 @@ export interface TwistStudyInput {
   twistRatios: number[];
   /** Default "tethered". */
   mode?: FlightMode;
+  /** The aerodynamic model; default "paper". */
+  model?: AeroModel;
 }
 
 /** Characteristic speeds and best climb for each twist ratio. */
@@ -59,6 +61,8 @@ struct TwistStudyInput {
     twist_ratios: Vec<f64>,
     #[serde(default)]
     mode: ModeInput,
+    #[serde(default)]
+    model: ModelInput,
 }
 
 #[derive(Debug, Serialize, Default)]
@@ -90,7 +94,7 @@ pub fn twist_study(
             .into_js());
     }
     let mut out = TwistStudyOutput::default();
-    let base = flight_model(&i.bird, &i.wingbeat, &i.air, i.mode).map_err(js_err)?;
+    let base = flight_model_of(&i.bird, &i.wingbeat, &i.air, i.mode, i.model).map_err(js_err)?;
     for (k, &kappa) in i.twist_ratios.iter().enumerate() {
         check(&format!("twistRatios[{k}]"), kappa, -1.0, 0.99).map_err(js_err)?;
         let f = base.with_twist_ratio(kappa).map_err(js_err)?;

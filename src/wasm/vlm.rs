@@ -250,7 +250,7 @@ impl VlmRun {
         }
         let config = config(wing.aspect_ratio(), beat.omega, &opts)?;
         let kin = beat.kinematics();
-        let cycle = wingbeat::analyse(&wing, &kin);
+        let cycle = crate::corrections::analyse(&wing, &kin, i.model());
         let run = vlm::Run::new(&config, Box::new(move |t: f64| (kin.state_at(t), 0.0)))
             .map_err(vlm_err)?;
         Ok(VlmRun {

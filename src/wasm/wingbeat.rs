@@ -34,6 +34,8 @@ export interface WingbeatInput {
   sweepPhase?: number;
   /** Samples of the time history over one cycle; 2 to 10000. Default 64. */
   samples?: number;
+  /** The aerodynamic model of the cycle means (the time history is the quasi-steady instantaneous one, on the corrected wing for "corrected"); default "paper". */
+  model?: AeroModel;
 }
 
 /** Loads over one wingbeat, sampled at t_k = k·(2π/ω)/samples. */
@@ -88,12 +90,14 @@ pub(super) struct WingbeatInput {
     #[serde(default)]
     sweep_phase: f64,
     samples: Option<f64>,
+    #[serde(default)]
+    model: super::bird::ModelInput,
 }
 
 impl WingbeatInput {
     /// The validated wing and wingbeat.
     pub(super) fn core(&self) -> Result<(Wing, crate::wingbeat::Wingbeat), JsError> {
-        let wing = Wing::new(self.aspect_ratio).map_err(js_err)?;
+        let wing = crate::corrections::wing(self.aspect_ratio, self.model()).map_err(js_err)?;
         let beat = crate::wingbeat::Wingbeat {
             omega: self.omega,
             flap_amplitude: self.flap_amplitude,
@@ -107,6 +111,11 @@ impl WingbeatInput {
         };
         beat.validate().map_err(js_err)?;
         Ok((wing, beat))
+    }
+
+    /// The aerodynamic model.
+    pub(super) fn model(&self) -> crate::corrections::Model {
+        self.model.into()
     }
 }
 
@@ -140,7 +149,7 @@ pub fn wingbeat(
     let samples = whole_number("samples", i.samples.unwrap_or(64.0), 2.0, 10000.0)?;
     let (wing, beat) = i.core()?;
     let kin = beat.kinematics();
-    let c = crate::wingbeat::analyse(&wing, &kin);
+    let c = crate::corrections::analyse(&wing, &kin, i.model());
     let h = crate::wingbeat::history(&wing, &kin, samples);
     let warnings = crate::wingbeat::validity_warnings(&wing, &kin, &c).texts();
     to_js(&WingbeatOutput {
