@@ -23,19 +23,16 @@ fn pigeon(model: Model, mode: Mode) -> Flight {
     .unwrap()
 }
 
-// UNFINISHED: fails at v = 8 m/s (the recomputed mean lift is 30 % short
-// of the weight at the trimmed state): the corrected trim iteration
-// (Flight::trim_general) is not yet right. Run with --ignored.
 #[test]
-#[ignore]
 fn corrected_trim_balances_lift_and_thrust() {
     // Mean lift of both wings = W and mean thrust = drag at the trimmed
-    // (ᾱ_g0, Φ), recomputed by corrections::analyse: the trim iteration
-    // stops at steps below 1e-13, so the residuals are rounding (allowed
-    // 1e-9 relative).
+    // (ᾱ_g0, Φ), recomputed by corrections::analyse (the general analysis,
+    // not the tethered closed form the trim uses): the secant stops at
+    // steps below 1e-13, so the residuals are rounding (allowed 1e-9
+    // relative).
     let f = pigeon(Model::Corrected(Corrections::ALL), Mode::Tethered);
     let (rho, s_one, w) = (flight::RHO_SEA_LEVEL, 0.5 * 0.065, 0.355 * flight::G);
-    for v in [8.0, 10.0, 12.7, 15.0] {
+    for v in [6.0, 8.0, 10.0, 12.7, 15.0] {
         let t = f.trim(v, 0.0).expect("trim");
         let kin = Wingbeat {
             omega: t.omega,

@@ -22,6 +22,7 @@ mod cycle;
 pub mod finite_amplitude;
 pub mod finite_chord;
 pub mod shed_wake;
+pub mod tethered;
 
 pub use complex::Complex;
 pub use cycle::analyse_corrected;

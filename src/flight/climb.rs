@@ -146,8 +146,9 @@ impl Flight {
         // Relative excesses over the power and stall limits (positive past a
         // limit; margins elsewhere are positive inside): both grow with γ, and the
         // binding one reaches zero first.
+        let ev = self.corrected_tethered(v);
         let excesses = |g: f64| {
-            self.trim(v, g).ok().map(|t| {
+            self.trim_using(v, g, ev.as_ref()).ok().map(|t| {
                 (
                     (t.power_required - pa) / pa,
                     t.max_section_lift / cmax - 1.0,

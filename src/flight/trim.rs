@@ -1,6 +1,7 @@
 //! Trim at one speed and climb angle, and its warnings.
 
 use super::{Flight, Mode};
+use crate::corrections;
 use crate::free_flight;
 use crate::lifting_line::{var, SectionLift, Wing};
 use crate::validity::{Warning, Warnings};
@@ -119,6 +120,32 @@ impl Flight {
 
     /// Trim at speed v [m/s] and climb angle γ [rad], or why there is none.
     pub fn trim(&self, v: f64, gamma: f64) -> Result<Trim, NoTrim> {
+        self.trim_using(v, gamma, None)
+    }
+
+    /// The corrected model's tethered closed form at speed v, to share
+    /// between trims at one speed; None where the trim does not use it.
+    pub(super) fn corrected_tethered(&self, v: f64) -> Option<corrections::tethered::Tethered> {
+        (self.mode == Mode::Tethered && !self.model.is_quadratic()).then(|| {
+            corrections::tethered::Tethered::new(
+                &self.wing,
+                self.model.corrections(),
+                self.omega(v),
+                self.stroke.twist_ratio,
+                self.stroke.mean_twist_gradient,
+                self.stroke.mean_flap_angle,
+            )
+        })
+    }
+
+    /// [`Flight::trim`] with the corrected tethered closed form of this
+    /// speed, if already built.
+    pub(super) fn trim_using(
+        &self,
+        v: f64,
+        gamma: f64,
+        ev: Option<&corrections::tethered::Tethered>,
+    ) -> Result<Trim, NoTrim> {
         let (lift, thrust) = self.requirements(v, gamma);
         let mut alpha0 = self.mean_alpha0(lift);
         let omega = self.omega(v);
@@ -167,7 +194,33 @@ impl Flight {
                     },
                 }
             }
-            _ => {
+            Mode::Tethered => {
+                let built;
+                let ev = match ev {
+                    Some(e) => e,
+                    None => {
+                        built = self.corrected_tethered(v).ok_or(NoTrim::NoThrust)?;
+                        &built
+                    }
+                };
+                let (a0, phi, m) = self.trim_tethered_corrected(ev, omega, alpha0, lift, thrust)?;
+                alpha0 = a0;
+                let a1_mean = self.stroke.mean_twist_gradient;
+                let a1_amp = (1.0 - self.stroke.twist_ratio).abs() * phi * omega;
+                let flapping = m.power > 0.0;
+                Cycle {
+                    phi,
+                    power: m.power,
+                    max_section_lift: self.tethered.section_lift.largest(a0, a1_mean, a1_amp),
+                    efficiency: flapping.then(|| (m.thrust - m.glide_thrust) / m.power),
+                    efficiency_classic: flapping.then(|| m.thrust / m.power),
+                    max_alpha: MaxAlpha {
+                        alpha0: a0.abs(),
+                        alpha1: a1_mean.abs() + a1_amp,
+                    },
+                }
+            }
+            Mode::Free => {
                 let (a0, phi, c) = self.trim_general(omega, alpha0, lift, thrust)?;
                 alpha0 = a0;
                 Cycle {
@@ -204,10 +257,9 @@ impl Flight {
     /// ⟨T⟩ is fitted as a quadratic in Φ from three cycles (exact for the
     /// paper's model, where it is quadratic). For the corrected model the
     /// mean lift also depends on Φ (the flap tilts it, by about Φ²/4) and
-    /// ⟨T⟩ is quadratic only to leading order, so α0 and Φ are then refined
-    /// in turn: α0 by the lift's slope per α0 of the quasi-steady wing, Φ by
-    /// the fitted curvature; each step shrinks the error by a factor of
-    /// order Φ²/4, converged to 1e-13 in a few steps.
+    /// ⟨T⟩ is quadratic only to leading order: ᾱ_g0 is then solved exactly
+    /// at each Φ (the lift is linear in it) and Φ by the secant method from
+    /// the fit's root.
     fn trim_general(
         &self,
         omega: f64,
@@ -228,42 +280,119 @@ impl Flight {
         if disc.is_nan() || disc < 0.0 {
             return Err(NoTrim::SteeperThanGlide);
         }
-        let mut phi = (-c1 + disc.sqrt()) / (2.0 * c2);
+        let phi = (-c1 + disc.sqrt()) / (2.0 * c2);
         if phi.is_nan() || phi < 0.0 {
             return Err(NoTrim::SteeperThanGlide);
         }
         if phi > wingbeat::FLAP_AMPLITUDE_MAX {
             return Err(NoTrim::Amplitude(phi));
         }
-        let mut alpha0 = alpha0;
-        let mut c = self.cycle(omega, alpha0, phi);
         if self.model.is_quadratic() {
-            return Ok((alpha0, phi, c));
+            return Ok((alpha0, phi, self.cycle(omega, alpha0, phi)));
         }
-        // Lift per α0 of one wing [ρSv²/rad].
-        let slope = 0.5 * self.lift_per_alpha.0;
+        // At fixed Φ the mean lift is exactly linear in ᾱ_g0 (α0 enters the
+        // load vector linearly and the weight cos ϕ does not depend on it):
+        // two cycles give the ᾱ_g0 of the required lift, a third its thrust.
+        let at = |phi: f64| -> (f64, wingbeat::Cycle) {
+            let l0 = self.cycle(omega, alpha0, phi).mean.lift;
+            let l1 = self.cycle(omega, alpha0 + 1.0, phi).mean.lift;
+            let a0 = alpha0 + (lift - l0) / (l1 - l0);
+            (a0, self.cycle(omega, a0, phi))
+        };
+        // Secant on Φ from the quadratic fit's root (the thrust residual is
+        // smooth and monotonic there); converged when the step is below
+        // 1e-12·Φ.
+        let (mut p0, mut p1) = (phi, phi * (1.0 + 1e-3) + 1e-9);
+        let (a, c) = at(p0);
+        let mut f0 = c.mean.thrust - thrust;
+        let mut best = (a, p0, c);
         for _ in 0..ITERATIONS {
-            let d_alpha = (lift - c.mean.lift) / slope;
-            // ⟨T⟩ ≈ c0' + c1·Φ + c2·Φ² near the root: dT/dΦ = c1 + 2c2Φ.
-            let d_phi = (thrust - c.mean.thrust) / (c1 + 2.0 * c2 * phi);
-            alpha0 += d_alpha;
-            phi += d_phi;
-            if phi.is_nan() || phi < 0.0 {
+            let (a, c) = at(p1);
+            let f1 = c.mean.thrust - thrust;
+            best = (a, p1, c);
+            let step = if f1 == f0 {
+                0.0
+            } else {
+                -f1 * (p1 - p0) / (f1 - f0)
+            };
+            if step.is_nan() {
+                return Err(NoTrim::NoThrust);
+            }
+            (p0, f0) = (p1, f1);
+            p1 += step;
+            if p1 < 0.0 {
                 return Err(NoTrim::SteeperThanGlide);
             }
-            if phi > wingbeat::FLAP_AMPLITUDE_MAX {
-                return Err(NoTrim::Amplitude(phi));
+            if p1 > wingbeat::FLAP_AMPLITUDE_MAX {
+                return Err(NoTrim::Amplitude(p1));
             }
-            c = self.cycle(omega, alpha0, phi);
-            if d_alpha.abs() < 1e-13 && d_phi.abs() < 1e-13 * phi.max(1.0) {
+            if step.abs() <= 1e-12 * p1.max(1e-3) {
                 break;
             }
         }
-        Ok((alpha0, phi, c))
+        Ok(best)
     }
 }
 
-/// Largest number of refinement steps of [`Flight::trim_general`].
+impl Flight {
+    /// Tethered trim of the corrected model by its closed-form means
+    /// (`corrections::tethered`): ᾱ_g0 exactly from the lift at each Φ, Φ
+    /// by the secant method from the quasi-steady closed form's amplitude
+    /// (the same wing without the amplitude and frequency corrections).
+    fn trim_tethered_corrected(
+        &self,
+        ev: &corrections::tethered::Tethered,
+        omega: f64,
+        alpha0: f64,
+        lift: f64,
+        thrust: f64,
+    ) -> Result<(f64, f64, corrections::tethered::Means), NoTrim> {
+        if self.tethered.thrust.is_nan() || self.tethered.thrust <= 0.0 {
+            return Err(NoTrim::NoThrust);
+        }
+        let rate2 = (thrust - self.glide_thrust(alpha0)) / self.tethered.thrust;
+        if rate2.is_nan() || rate2 < 0.0 {
+            return Err(NoTrim::SteeperThanGlide);
+        }
+        let p0 = rate2.sqrt() / omega;
+        if p0.is_nan() || p0 > wingbeat::FLAP_AMPLITUDE_MAX {
+            return Err(NoTrim::Amplitude(p0));
+        }
+        let at = |phi: f64| {
+            let a = ev.root_angle(lift, phi);
+            let m = ev.means(a, phi);
+            (a, m, m.thrust - thrust)
+        };
+        let (mut x0, mut x1) = (p0, p0 * (1.0 + 1e-3) + 1e-9);
+        let (_, _, mut f0) = at(x0);
+        for _ in 0..ITERATIONS {
+            let (a, m, f1) = at(x1);
+            let step = if f1 == f0 {
+                0.0
+            } else {
+                -f1 * (x1 - x0) / (f1 - f0)
+            };
+            if step.is_nan() {
+                return Err(NoTrim::NoThrust);
+            }
+            if step.abs() <= 1e-13 * x1.max(1e-3) {
+                return Ok((a, x1, m));
+            }
+            (x0, f0) = (x1, f1);
+            x1 += step;
+            if x1 < 0.0 {
+                return Err(NoTrim::SteeperThanGlide);
+            }
+            if x1 > wingbeat::FLAP_AMPLITUDE_MAX {
+                return Err(NoTrim::Amplitude(x1));
+            }
+        }
+        let (a, m, _) = at(x1);
+        Ok((a, x1, m))
+    }
+}
+
+/// Largest number of secant steps of [`Flight::trim_general`].
 const ITERATIONS: usize = 40;
 
 /// Validity and limit warnings for one trimmed state.
