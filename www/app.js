@@ -50,7 +50,7 @@ applySpecs(fl.fieldSpecs());
 const PRESETS = fl.presets();
 const PRESET = Object.fromEntries(PRESETS.map((p) => [p.id, p]));
 // auto: the inputs whose default follows the others (sent only when typed in).
-const state = { preset: DEFAULT_PRESET, values: {}, air: "alt", mode: "tethered", vAuto: true, type: "other", auto: autoDefaults() };
+const state = { preset: DEFAULT_PRESET, values: {}, air: "alt", mode: "tethered", model: "paper", vAuto: true, type: "other", auto: autoDefaults() };
 const ui = {}; // id -> {row, box, slider, err, warn, reset}
 let last = null; // last good result
 let twistTimer = 0;
@@ -60,7 +60,7 @@ let schematic = null; // LazyView of the wing schematic
 let trimTable = null; // LazyView of the trim table
 let vlm = null; // the "Check against VLM" section
 let rangeView = null; // the "Range on the fat load" section
-const { buildField, setValue, setAuto, show, birdInput, defaultsFor, setType, applyPreset, showDefault, showAutoValues, resetField, syncPresetSelect, buildTypeSelect, buildPresetSelect, updateTooltips, setAir, setMode, airInput } = makeControls({ fl, PRESETS, PRESET, state, ui, update, fieldError });
+const { buildField, setValue, setAuto, show, birdInput, defaultsFor, setType, applyPreset, showDefault, showAutoValues, resetField, syncPresetSelect, buildTypeSelect, buildPresetSelect, updateTooltips, setAir, setMode, setModel, airInput } = makeControls({ fl, PRESETS, PRESET, state, ui, update, fieldError });
 // Results reused while their inputs are unchanged (the airspeed slider moves only the wingbeat).
 const cache = { perfKey: null, twistKey: null };
 
@@ -106,6 +106,7 @@ function loadHash() {
   }
   setAir(h.air ?? "alt");
   setMode(h.mode ?? "tethered");
+  setModel(h.model ?? "paper");
   state.vAuto = h.vAuto;
   $("#v-auto").checked = h.vAuto;
   if (!h.vAuto) show("v", h.values.v);
@@ -150,7 +151,7 @@ function compute(trigger) {
   for (const id of used) {
     if (!finite(v[id])) throw new InputError([id], `Not a number: enter a value in ${FIELD[id].unit}.`);
   }
-  const inputs = { bird: birdInput(), wingbeat: { frequencyHz: v.f, twistRatio: v.k }, air: airInput(), mode: state.mode };
+  const inputs = { bird: birdInput(), wingbeat: { frequencyHz: v.f, twistRatio: v.k }, air: airInput(), mode: state.mode, model: state.model };
   const call = (fn) => {
     try {
       return fn();
@@ -165,10 +166,13 @@ function compute(trigger) {
     // The API picks the speed grid around the bird's stall speed and its characteristic speeds.
     const perf = call(() => fl.flightPerformance(inputs));
     const grid = { min: perf.speed[0], max: perf.speed[perf.speed.length - 1], count: perf.speed.length };
-    Object.assign(cache, { perfKey, resolved, perf, grid, beatKey: null });
+    Object.assign(cache, { perfKey, resolved, perf, grid, beatKey: null, otherKey: null });
   }
   const { resolved, perf, grid } = cache;
   const result = { inputs, resolved, perf, grid, peers: null, showPeers: peerToggles(), k: v.k, ks: twistRatios(v.k), twist: null, twistMs: null };
+  // The other aerodynamic model's power curve on the same speeds, when asked for.
+  result.showOther = $("#show-other-model").checked;
+  if (result.showOther) result.other = otherModel(inputs, grid, perfKey);
   // The peers' models (several ms): the last ones if the bird is unchanged, else once the input settles.
   if (cache.peersKey === perfKey) result.peers = cache.peers;
   else result.peersPending = true;
@@ -195,6 +199,21 @@ function compute(trigger) {
   }
   result.beat = cache.beat;
   return result;
+}
+
+/** The other aerodynamic model's flightPerformance on the speed grid (cached per input), or {error}. */
+function otherModel(inputs, grid, perfKey) {
+  if (cache.otherKey !== perfKey) {
+    const model = inputs.model === "corrected" ? "paper" : "corrected";
+    let other;
+    try {
+      other = { model, perf: fl.flightPerformance({ ...inputs, model, speeds: grid }) };
+    } catch (e) {
+      other = { model, error: e instanceof Error ? e.message : String(e) };
+    }
+    Object.assign(cache, { otherKey: perfKey, other });
+  }
+  return cache.other;
 }
 
 /** Run the pending peers' curves and twist study of the shown result (after the input settled). */
@@ -439,6 +458,13 @@ function start() {
       update("mode");
     });
   }
+  for (const r of document.querySelectorAll('input[name="model"]')) {
+    r.addEventListener("change", () => {
+      setModel(r.value);
+      update("model");
+    });
+  }
+  $("#show-other-model").addEventListener("change", () => update("model"));
   makeCharts(() => state.values.clmax);
   const canvas = $("#wing-schematic");
   let canvasSize = null; // from the ResizeObserver below

@@ -28,7 +28,7 @@ export function wingbeatAt(fl, inputs, speed) {
   out.compareModes = () => {
     if (out.compare === undefined) {
       try {
-        out.compare = fl.compareModes({ bird: inputs.bird, wingbeat: inputs.wingbeat, air: inputs.air, speed, climbAngle: 0 });
+        out.compare = fl.compareModes({ bird: inputs.bird, wingbeat: inputs.wingbeat, air: inputs.air, speed, climbAngle: 0, model: inputs.model });
       } catch (e) {
         out.compare = null;
         out.compareError = `No tethered/free comparison: ${e.message}`;
@@ -52,6 +52,10 @@ export function vlmCase(fl, r) {
   if (!b.wingbeat) return { error: b.error ?? "no trimmed wingbeat at this speed." };
   const t = b.trim;
   const rho = r.perf.densityKgM3;
+  const wingbeat = {
+    aspectRatio: t.aspectRatio, omega: t.omega, flapAmplitude: t.flapAmplitude, twistRatio: r.inputs.wingbeat.twistRatio,
+    meanRootTwist: t.rootAngle, meanTwistGradient: 0, meanFlapAngle: 0, sweepAmplitude: 0, sweepPhase: 0,
+  };
   return {
     speed: b.speed,
     rho,
@@ -59,10 +63,16 @@ export function vlmCase(fl, r) {
     // The API's factors from the wing model's units to both wings' N and W.
     scale: fl.siScale({ speed: b.speed, densityKgM3: rho, wingAreaM2: r.inputs.bird.wingAreaM2 }),
     mode: r.inputs.mode,
-    wingbeat: {
-      aspectRatio: t.aspectRatio, omega: t.omega, flapAmplitude: t.flapAmplitude, twistRatio: r.inputs.wingbeat.twistRatio,
-      meanRootTwist: t.rootAngle, meanTwistGradient: 0, meanFlapAngle: 0, sweepAmplitude: 0, sweepPhase: 0,
-    },
+    wingbeat,
+    // Both aerodynamic models' cycle means of the same kinematics (one wing, ρSv² and ρSv³), for the table.
+    closedForms: Object.fromEntries(["paper", "corrected"].map((model) => {
+      try {
+        const w = fl.wingbeat({ ...wingbeat, samples: 2, model });
+        return [model, { lift: w.mean.lift, thrust: w.mean.thrust, power: w.mean.power, efficiency: w.efficiency }];
+      } catch {
+        return [model, null];
+      }
+    })),
   };
 }
 

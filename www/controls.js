@@ -231,6 +231,10 @@ export function makeControls({ fl, PRESETS, PRESET, state, ui, update, fieldErro
     state.mode = mode;
     for (const r of document.querySelectorAll('input[name="mode"]')) r.checked = r.value === mode;
   }
+  function setModel(model) {
+    state.model = model;
+    for (const r of document.querySelectorAll('input[name="model"]')) r.checked = r.value === model;
+  }
 
-  return { buildField, setValue, setAuto, show, birdInput, defaultsFor, setType, applyPreset, showDefault, showAutoValues, resetField, syncPresetSelect, buildTypeSelect, buildPresetSelect, updateTooltips, setAir, setMode, airInput };
+  return { buildField, setValue, setAuto, show, birdInput, defaultsFor, setType, applyPreset, showDefault, showAutoValues, resetField, syncPresetSelect, buildTypeSelect, buildPresetSelect, updateTooltips, setAir, setMode, setModel, airInput };
 }

@@ -34,6 +34,7 @@ export function makeCharts(getClmax) {
       { label: "P chemical, right axis [W]", stroke: C.orange, scale: "Wc", dash: [2, 2], width: 2.5 },
       { label: "Pennycuick 2008 [W]", stroke: C.purple, scale: "W", dash: [10, 4] },
       { label: "Klein Heerenbrink 2015 (afpt) [W]", stroke: C.green, scale: "W", dash: [10, 4] },
+      { label: "P required, the other aerodynamic model [W]", stroke: C.black, scale: "W", dash: [3, 3] },
     ],
   });
   charts.climb = makeChart($("#climb-chart"), {
@@ -116,12 +117,16 @@ export function drawSpeedCharts(r) {
   const unflyable = Object.values(p.flyable).filter((f) => f && !f.flyable).length;
   const noLevel = !p.minSpeed ? ` ${impossibleWhy(p)[0].toUpperCase()}${impossibleWhy(p).slice(1)}.` : "";
   const peer = (name) => (r.showPeers?.[name] && r.peers?.models[name] ? r.peers.models[name].powerRequired : p.speed.map(() => null));
-  charts.power.set([p.speed, attached, stall, pa, p.chemicalPower, peer("pennycuick2008"), peer("kleinHeerenbrink2015")], {
+  const other = r.showOther && r.other?.perf ? r.other.perf.powerRequired : p.speed.map(() => null);
+  const otherNote = !r.showOther ? "" : r.other?.perf
+    ? ` Short dashes: the ${r.other.model} model's power required (aerodynamic model switch).`
+    : ` The ${r.other?.model ?? "other"} model's curve failed: ${r.other?.error ?? "not computed"}.`;
+  charts.power.set([p.speed, attached, stall, pa, p.chemicalPower, peer("pennycuick2008"), peer("kleinHeerenbrink2015"), other], {
     markers: marks,
     note: `Level flight; mechanical power of both wings including profile power (left axis) and the chemical power R·(P/η + BMR) it costs (right axis). ` +
       `Dashed light blue: the wing would stall there.` +
       (unflyable ? " A speed marked ✗ cannot be flown level (stall or power); the readouts give the best flyable one." : "") +
-      " Long dashes: the peers' models on the same bird (see the table below)." + noLevel,
+      " Long dashes: the peers' models on the same bird (see the table below)." + otherNote + noLevel,
     emptyWhy: "No level-flight trim exists at any plotted speed.",
   });
 

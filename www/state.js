@@ -5,10 +5,12 @@ import { FIELD, FIELDS, rangeProblem } from "./fields.js";
 
 export const DEFAULT_PRESET = "rock_pigeon";
 export const MODES = ["tethered", "free"];
+/** The aerodynamic models, as the API's `model`; "paper" is the default (not written to the hash). */
+export const MODELS = ["paper", "corrected"];
 /** afpt's bird types, as the API's `bird.type`. */
 export const BIRD_TYPES = ["passerine", "seabird", "bat", "other"];
 const NUMERIC = FIELDS.map((f) => f.id);
-const KNOWN = new Set(["p", "mode", "type", ...NUMERIC]);
+const KNOWN = new Set(["p", "mode", "model", "type", ...NUMERIC]);
 /** The inputs written to the hash: the auto ones only when typed in. */
 const SAVED = ["m", "b", "S", "fat", ...FIELDS.filter((f) => f.optional).map((f) => f.id), "f", "k", "wind"];
 
@@ -21,18 +23,19 @@ export function encodeHash(s) {
   if (s.air === "rho") q.set("rho", String(s.values.rho));
   else q.set("alt", String(s.values.alt));
   q.set("mode", s.mode);
+  if (s.model && s.model !== "paper") q.set("model", s.model);
   if (!s.vAuto) q.set("v", String(s.values.v));
   return q.toString();
 }
 
 /**
- * Parse a hash into checked values. Returns {preset, values, air, mode, vAuto,
+ * Parse a hash into checked values. Returns {preset, values, air, mode, model, vAuto,
  * notes}; `values` holds only the numbers that passed, `notes` says what was
  * ignored and why.
  */
 export function decodeHash(hash, presetIds) {
   const text = hash.replace(/^#/, "");
-  const out = { preset: null, values: {}, air: null, mode: null, type: null, vAuto: true, notes: [], given: false };
+  const out = { preset: null, values: {}, air: null, mode: null, model: null, type: null, vAuto: true, notes: [], given: false };
   if (!text) return out;
   out.given = true;
   let q;
@@ -60,6 +63,11 @@ export function decodeHash(hash, presetIds) {
     if (key === "mode") {
       if (MODES.includes(raw)) out.mode = raw;
       else out.notes.push(`Ignored mode=${raw}: use tethered or free.`);
+      continue;
+    }
+    if (key === "model") {
+      if (MODELS.includes(raw)) out.model = raw;
+      else out.notes.push(`Ignored model=${raw}: use ${MODELS.join(" or ")}.`);
       continue;
     }
     const value = raw.trim() === "" ? NaN : Number(raw);

@@ -216,23 +216,31 @@ export function makeVlm() {
         `Model units ρSv², ρSv³ (S = one wing) converted to N and W with ρ = ${fmt(c.rho, 3)} kg/m³, v = ${fmt(c.speed)} m/s.`,
       emptyWhy: "The VLM gave no history.",
     });
+    // The paper's closed form is the run's own; the corrected one is the same kinematics through the API's wingbeat.
+    const corr = c.closedForms?.corrected;
+    const rel = (a, b) => (finite(a) && finite(b) && b !== 0 ? (a - b) / Math.abs(b) : NaN);
     const rows = [
-      ["Mean lift [N]", forceN * r.closedForm.lift, forceN * r.vlm.lift, r.relativeDifference.lift, 4],
-      ["Mean thrust [N]", forceN * r.closedForm.thrust, forceN * r.vlm.thrust, r.relativeDifference.thrust, 4],
-      ["Mean aerodynamic power [W]", powerW * r.closedForm.power, powerW * r.vlm.power, r.relativeDifference.power, 4],
-      ["Propulsion efficiency η [–]", r.closedForm.efficiency, r.vlm.efficiency, r.relativeDifference.efficiency, 3],
+      ["Mean lift [N]", "lift", forceN, 4],
+      ["Mean thrust [N]", "thrust", forceN, 4],
+      ["Mean aerodynamic power [W]", "power", powerW, 4],
+      ["Propulsion efficiency η [–]", "efficiency", 1, 3],
     ];
     const body = $("#vlm-table tbody");
     body.replaceChildren();
-    for (const [name, a, b, d, n] of rows) {
-      const pct = finite(d) ? `${d >= 0 ? "+" : "−"}${fmt(100 * Math.abs(d), 1)} %` : "–";
+    const pct = (d) => (finite(d) ? `${d >= 0 ? "+" : "−"}${fmt(100 * Math.abs(d), 1)} %` : "–");
+    for (const [name, key, unit, n] of rows) {
+      const paper = r.closedForm[key];
+      const corrected = corr ? corr[key] : NaN;
+      const vlm = r.vlm[key];
       body.append(
-        el("tr", {}, el("th", { scope: "row" }, name), el("td", {}, sig(a, n)), el("td", {}, sig(b, n)), el("td", { class: "diff" }, pct)),
+        el("tr", {}, el("th", { scope: "row" }, name), el("td", {}, sig(unit * paper, n)), el("td", {}, sig(unit * corrected, n)),
+          el("td", {}, sig(unit * vlm, n)), el("td", { class: "diff" }, pct(r.relativeDifference[key])), el("td", { class: "diff" }, pct(rel(corrected, vlm)))),
       );
     }
     const warn = r.warnings.length ? ` Closed-form validity: ${r.warnings.join("; ")}.` : "";
     $("#vlm-table-note").textContent =
-      `Both wings, means over the last cycle; difference = (closed form − VLM)/|VLM|. η = (⟨T⟩ − T_glide)/⟨P⟩, T_glide from the same wing without flapping.${warn}`;
+      `Both wings, means over the last cycle; difference = (closed form − VLM)/|VLM|, for the paper's closed form and the corrected one ` +
+      `(the same kinematics: the trim of the model selected above). η = (⟨T⟩ − T_glide)/⟨P⟩, T_glide from the same wing without flapping.${warn}`;
   }
 
   /** n significant digits, trailing zeros kept (3.200, not 3.2). */
@@ -242,7 +250,7 @@ export function makeVlm() {
   }
 
   function emptyTable(text) {
-    $("#vlm-table tbody").replaceChildren(el("tr", {}, el("td", { colspan: 4, class: "none" }, text)));
+    $("#vlm-table tbody").replaceChildren(el("tr", {}, el("td", { colspan: 6, class: "none" }, text)));
   }
 
   return {

@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
-use super::bird::{flight_model, AirInput, BirdInput, ModeInput, StrokeInput};
+use super::bird::{flight_model_of, AirInput, BirdInput, ModeInput, ModelInput, StrokeInput};
 use super::trim::{trim_at, TrimOutput};
 use super::{from_js, js_err, to_js, whole_number};
 use crate::flight::{self, Beat, BeatLoads, Mode};
@@ -25,6 +25,8 @@ export interface TrimmedWingbeatInput {
   speed: number;
   /** Default "tethered". In free flight the wingbeat includes the body's heave and pitch response. */
   mode?: FlightMode;
+  /** The aerodynamic model of the trim and the cycle means (the histories are the quasi-steady instantaneous loads); default "paper". */
+  model?: AeroModel;
   /** Samples of the loads over one wingbeat; 2 to 10000. Default 64. */
   samples?: number;
   /** Frames of the wing's and the body's motion over one wingbeat, for a drawing; 0 to 10000. Default 0. */
@@ -117,6 +119,8 @@ struct BeatInput {
     speed: f64,
     #[serde(default)]
     mode: ModeInput,
+    #[serde(default)]
+    model: ModelInput,
     samples: Option<f64>,
     frames: Option<f64>,
 }
@@ -201,7 +205,7 @@ pub fn trimmed_wingbeat(
     let i: BeatInput = from_js("trimmedWingbeat(input)", input)?;
     let samples = whole_number("samples", i.samples.unwrap_or(64.0), 2.0, 10000.0)?;
     let frames = whole_number("frames", i.frames.unwrap_or(0.0), 0.0, 10000.0)?;
-    let f = flight_model(&i.bird, &i.wingbeat, &i.air, i.mode).map_err(js_err)?;
+    let f = flight_model_of(&i.bird, &i.wingbeat, &i.air, i.mode, i.model).map_err(js_err)?;
     let t = trim_at(&f, i.speed, 0.0).map_err(js_err)?;
     let b = f.beat(&t, samples, frames).map_err(js_err)?;
     let mut warnings = flight::trim_warnings(&f, &t).texts();
