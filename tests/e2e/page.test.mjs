@@ -157,6 +157,49 @@ test("the URL hash round trip: load a hash, read the inputs back, reload, same r
   }
 });
 
+test("the aerodynamic model switch: corrected changes the readouts, lives in the URL, and the other model's curve can be shown", async () => {
+  const { page, log } = await openPage(env.chrome.context, env.server);
+  try {
+    assert.equal(await page.isChecked('input[name="model"][value="paper"]'), true, "paper by default");
+    assert.doesNotMatch(await href(page), /model=/, "the default is not written to the hash");
+    const paper = await readouts(page);
+    const powerPaper = await chartPixels(page, "power-chart");
+    await page.check('input[name="model"][value="corrected"]');
+    await page.waitForFunction(() => document.body.dataset.ready === "true");
+    await page.waitForTimeout(300);
+    const corrected = await readouts(page);
+    assert.notDeepEqual(corrected, paper, "the corrected model moves the characteristic speeds");
+    // Jones' lift slope and the shed wake's lag: less lift per angle, less power per flap:
+    // the minimum-power speed changes by a few per cent, not by a factor.
+    const vmp = (r) => num(r["min-power-speed"]);
+    assert.ok(Math.abs(vmp(corrected) / vmp(paper) - 1) < 0.25, `${vmp(corrected)} vs ${vmp(paper)}`);
+    const url = await href(page);
+    assert.match(url, /[#&]model=corrected(&|$)/, "the hash holds the model");
+    // The other model's curve on the power chart.
+    await page.check("#show-other-model");
+    await page.waitForTimeout(300);
+    assert.notEqual(await chartPixels(page, "power-chart"), powerPaper);
+    assert.match(await page.textContent("#power-chart"), /the paper model's power required/);
+    // A copied URL reproduces the corrected view.
+    const other = await env.chrome.context.newPage();
+    await other.goto(url, { waitUntil: "load" });
+    await other.waitForFunction(() => document.body.dataset.ready === "true");
+    assert.equal(await other.isChecked('input[name="model"][value="corrected"]'), true);
+    assert.deepEqual(await readouts(other), corrected, "same readouts from the URL");
+    await other.close();
+    // A bad model in the hash is ignored with a note.
+    const bad = await env.chrome.context.newPage();
+    await bad.goto(`${url.split("#")[0]}#model=lattice`, { waitUntil: "load" });
+    await bad.waitForFunction(() => document.body.dataset.ready === "true");
+    assert.match(await bad.textContent("#hash-note"), /model=lattice/);
+    assert.equal(await bad.isChecked('input[name="model"][value="paper"]'), true);
+    await bad.close();
+    assert.deepEqual(log.errors, []);
+  } finally {
+    await page.close();
+  }
+});
+
 test("bad hash values are ignored with a visible note", async () => {
   const { page, log } = await openPage(env.chrome.context, env.server, { hash: "m=abc&b=-3&k=5&mode=fly&zzz=1&p=dodo&S=0.07" });
   try {

@@ -41,17 +41,23 @@ test("a coarse VLM check runs in a worker: progress, a table of finite means wit
     assert.ok(fractions.some((f) => f > 0 && f < 1) || fractions.at(-1) === 1, `progress: ${fractions}`);
     assert.equal(fractions.at(-1), 1);
     assert.equal(await page.evaluate(() => document.getElementById("vlm-progress").value), 1);
-    // The table: lift, thrust, power, efficiency; closed form and VLM finite, difference in %.
+    // The table: lift, thrust, power, efficiency; both closed forms (paper, corrected) and the VLM finite,
+    // the differences of both in %, side by side.
     const rows = await page.evaluate(() =>
       [...document.querySelectorAll("#vlm-table tbody tr")].map((tr) => [...tr.children].map((c) => c.textContent.trim())),
     );
     assert.equal(rows.length, 4, JSON.stringify(rows));
     assert.deepEqual(rows.map((r) => r[0]), ["Mean lift [N]", "Mean thrust [N]", "Mean aerodynamic power [W]", "Propulsion efficiency η [–]"]);
-    for (const [name, closed, vlm, diff] of rows) {
+    for (const [name, closed, corrected, vlm, diff, diffCorrected] of rows) {
       assert.ok(Number.isFinite(Number(closed)), `${name}: closed form ${closed}`);
+      assert.ok(Number.isFinite(Number(corrected)), `${name}: corrected ${corrected}`);
       assert.ok(Number.isFinite(Number(vlm)), `${name}: VLM ${vlm}`);
       assert.match(diff, /^[+−]\d+\.\d %$/, `${name}: difference ${diff}`);
+      assert.match(diffCorrected, /^[+−]\d+\.\d %$/, `${name}: corrected difference ${diffCorrected}`);
     }
+    // The corrected lift is nearer the lattice's than the paper's (the finite-chord deficit).
+    const lifts = rows[0].slice(1, 4).map(Number);
+    assert.ok(Math.abs(lifts[1] - lifts[2]) < Math.abs(lifts[0] - lifts[2]), `lift paper, corrected, VLM: ${lifts}`);
     // The closed-form mean lift is the wingbeat chart's (both wings, N): about the weight in level flight.
     const lift = Number(rows[0][1]);
     assert.ok(Math.abs(lift - 0.355 * 9.80665) < 0.05 * 0.355 * 9.80665, `closed-form lift ${lift} N`);
