@@ -464,7 +464,12 @@ function start() {
       update("model");
     });
   }
-  $("#show-other-model").addEventListener("change", () => update("model"));
+  $("#show-other-model").addEventListener("change", () => {
+    if (!last) return;
+    last.showOther = $("#show-other-model").checked;
+    if (last.showOther) last.other = otherModel(last.inputs, last.grid, last.perfKey);
+    drawSpeedCharts(last);
+  });
   makeCharts(() => state.values.clmax);
   const canvas = $("#wing-schematic");
   let canvasSize = null; // from the ResizeObserver below
