@@ -4,6 +4,7 @@
 mod common;
 
 use common::Lcg;
+use flapline::corrections::{self, Corrections, Model};
 use flapline::flight::{BirdSpec, Cost, Mode, Stroke};
 use flapline::kinematics::WingState;
 use flapline::lifting_line::Wing;
@@ -68,6 +69,22 @@ fn wing_level_outputs_are_finite() {
         if let Some(e) = c.efficiency {
             finite("efficiency", e);
         }
+        // The corrected model on its own wing, the same wingbeat.
+        let model = Model::Corrected(Corrections::ALL);
+        let cw = corrections::wing(wing.aspect_ratio(), model).unwrap();
+        let c = corrections::analyse(&cw, &b.kinematics(), model);
+        for x in [
+            c.mean.lift,
+            c.mean.thrust,
+            c.mean.power,
+            c.mean.induced_drag,
+            c.glide_thrust,
+        ] {
+            finite("corrected mean", x);
+        }
+        if let Some(e) = c.efficiency {
+            finite("corrected efficiency", e);
+        }
     }
 }
 
@@ -115,68 +132,76 @@ fn bird_level_outputs_are_finite() {
         } else {
             Mode::Tethered
         };
-        let f = common::fly(spec, stroke, g.pick(0.01, 2.0), mode);
-        for v in [0.1, 1.0, g.log(0.1, 300.0), 300.0] {
-            if let Ok(t) = f.trim(v, g.pick(-1.4, 1.4)) {
-                for x in [
-                    t.power_required,
-                    t.flap_amplitude,
-                    t.root_angle,
-                    t.max_section_lift,
-                    t.omega,
-                    t.drag,
-                ] {
-                    finite("trim", x);
-                }
-            }
-            if let Some(c) = f.climb(v) {
-                finite("climb", c.rate);
-            }
-        }
-        if mode == Mode::Tethered {
-            let e = f.envelope();
-            for x in [
-                e.min_speed.map(|s| s.value),
-                e.max_speed.map(|s| s.value),
-                e.min_power_speed,
-                e.max_range_speed,
-                e.best_climb.map(|c| c.rate),
-            ]
-            .into_iter()
-            .flatten()
-            {
-                finite("envelope", x);
-            }
-            for cost in [
-                Cost::ChemicalPower,
-                Cost::ChemicalRange {
-                    wind: g.pick(-20.0, 20.0),
-                },
-            ] {
-                if let Some(v) = f.best_speed(cost) {
-                    finite("best speed", v);
-                    finite("cost", f.cost(cost, v));
-                    let fl = f.flyable(&e, cost, v);
-                    if let Some(b) = fl.best_flyable {
-                        finite("best flyable", b);
+        let paper = common::fly(spec, stroke, g.pick(0.01, 2.0), mode);
+        // Every other case in the corrected model too.
+        let corrected = (cases % 2 == 0).then(|| {
+            paper
+                .with_model(Model::Corrected(Corrections::ALL))
+                .unwrap()
+        });
+        for f in std::iter::once(&paper).chain(corrected.as_ref()) {
+            for v in [0.1, 1.0, g.log(0.1, 300.0), 300.0] {
+                if let Ok(t) = f.trim(v, g.pick(-1.4, 1.4)) {
+                    for x in [
+                        t.power_required,
+                        t.flap_amplitude,
+                        t.root_angle,
+                        t.max_section_lift,
+                        t.omega,
+                        t.drag,
+                    ] {
+                        finite("trim", x);
                     }
                 }
+                if let Some(c) = f.climb(v) {
+                    finite("climb", c.rate);
+                }
             }
-            // The range integration (16 segments of 4 points) on every
-            // third tethered case, in a random wind.
-            if cases % 3 == 0 {
-                if let Ok(r) = f.range(g.pick(-10.0, 10.0)) {
-                    finite("range", r.distance_m);
-                    finite("endurance", r.time_s);
-                    for p in &r.points {
-                        for x in [
-                            p.mass_kg,
-                            p.distance_m,
-                            p.time_s,
-                            p.airspeed,
-                            p.chemical_power_w,
-                        ] {
-                            finite("range point", x);
+            if mode == Mode::Tethered {
+                let e = f.envelope();
+                for x in [
+                    e.min_speed.map(|s| s.value),
+                    e.max_speed.map(|s| s.value),
+                    e.min_power_speed,
+                    e.max_range_speed,
+                    e.best_climb.map(|c| c.rate),
+                ]
+                .into_iter()
+                .flatten()
+                {
+                    finite("envelope", x);
+                }
+                for cost in [
+                    Cost::ChemicalPower,
+                    Cost::ChemicalRange {
+                        wind: g.pick(-20.0, 20.0),
+                    },
+                ] {
+                    if let Some(v) = f.best_speed(cost) {
+                        finite("best speed", v);
+                        finite("cost", f.cost(cost, v));
+                        let fl = f.flyable(&e, cost, v);
+                        if let Some(b) = fl.best_flyable {
+                            finite("best flyable", b);
+                        }
+                    }
+                }
+                // The range integration (16 segments of 4 points) on every
+                // third tethered case, in a random wind.
+                if cases % 3 == 0 {
+                    if let Ok(r) = f.range(g.pick(-10.0, 10.0)) {
+                        finite("range", r.distance_m);
+                        finite("endurance", r.time_s);
+                        for p in &r.points {
+                            for x in [
+                                p.mass_kg,
+                                p.distance_m,
+                                p.time_s,
+                                p.airspeed,
+                                p.chemical_power_w,
+                            ] {
+                                finite("range point", x);
+                            }
                         }
                     }
                 }
