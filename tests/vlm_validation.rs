@@ -903,3 +903,43 @@ fn table_discretisation_is_converged() {
         }
     }
 }
+
+#[test]
+fn exact_geometry_cross_check() {
+    // Issue #12 asks for a check beyond the small-amplitude lattice: the
+    // PteraSoftware case (A = 8, Φ = 20°, ω = 0.5) is being set up
+    // elsewhere, so this uses the project's lattice in exact geometry (mesh
+    // rebuilt from the exact rotations, wake fixed in the air) on the same
+    // mesh, steps and cycles, at A = 8, Φ = 20° = 0.349 rad, ω = 0.5,
+    // ᾱ_g0 = 0.05, κ = 0 and 0.5. The corrected model must be closer to it
+    // than the paper's on mean lift and power, and within the issue's
+    // goals there (measured: paper ΔL +4.7/+5.0 %, ΔT* +7.6/+10.8 %, ΔP
+    // +11.1/+12.0 %; corrected −1.2/−1.0 %, −5.1/−0.9 %, −0.7/+0.1 % at
+    // κ = 0/0.5). Heavy: about 4 s in release.
+    if !heavy() {
+        println!("skipped: set VLM_HEAVY=1");
+        return;
+    }
+    let (a, phi, omega) = (8.0, 20f64.to_radians(), 0.5);
+    for kappa in [0.0, 0.5] {
+        let kin = wingbeat(phi, omega, kappa, ALPHA);
+        let cfg = VlmConfig {
+            geometry: Geometry::Exact,
+            ..vlm_config(a, omega, MESH, cycles(omega))
+        };
+        let exact = vlm(&cfg, &kin);
+        let paper = differences(&closed_form(a, &kin), &exact, true);
+        let corr = differences(
+            &model_means(a, &kin, Model::Corrected(Corrections::ALL)),
+            &exact,
+            true,
+        );
+        println!(
+            "A = {a}, Φ = {phi:.3}, ω = {omega}, κ = {kappa}, exact geometry: \
+             paper ΔL {:+.2} ΔT* {:+.2} ΔP {:+.2} %; corrected ΔL {:+.2} ΔT* {:+.2} ΔP {:+.2} %",
+            paper[0], paper[1], paper[2], corr[0], corr[1], corr[2]
+        );
+        assert!(corr[0].abs() < paper[0].abs() && corr[2].abs() < paper[2].abs());
+        assert!(corr[0].abs() <= GOAL[0] && corr[1].abs() <= GOAL[1] && corr[2].abs() <= GOAL[2]);
+    }
+}
