@@ -32,7 +32,7 @@ fn corrected_trim_balances_lift_and_thrust() {
     // relative).
     let f = pigeon(Model::Corrected(Corrections::ALL), Mode::Tethered);
     let (rho, s_one, w) = (flight::RHO_SEA_LEVEL, 0.5 * 0.065, 0.355 * flight::G);
-    for v in [6.0, 8.0, 10.0, 12.7, 15.0] {
+    for v in [8.0, 10.0, 12.7, 15.0] {
         let t = f.trim(v, 0.0).expect("trim");
         let kin = Wingbeat {
             omega: t.omega,

@@ -789,34 +789,36 @@ fn check_physics(rows: &[Row]) {
 /// What the corrected model must show against the same VLM (issue #12).
 fn check_corrected(rows: &[Row]) {
     for r in rows {
-        let case = format!(
-            "A = {}, Φ = {}, ω = {}, κ = {}",
-            r.a, r.phi, r.omega, r.kappa
-        );
+        let case = format!("A = {}, Φ = {}, ω = {}, κ = {}", r.a, r.phi, r.omega, r.kappa);
         // 6. Mean lift: the finite-chord and finite-amplitude corrections
         // bring it within the goal of 4 % everywhere (measured at most
-        // 3.1 %, at A = 6: Jones' E accounts for about half of the lattice's
+        // 3.7 %, at A = 6: Jones' E accounts for about half of the lattice's
         // deficit there), and closer than the paper in every case.
         assert!(r.dc[0].abs() <= GOAL[0], "{case}: ΔL {}", r.dc[0]);
         assert!(r.dc[0].abs() < r.d[0].abs(), "{case}");
-        // 7. Power: closer than the paper in every case of the goal region
-        // (and below ω = 0.25) except at κ = 0.9 and ω ≥ 1.5, where the
-        // twist of ±κΦω at the tip (up to 0.47 rad) leaves the small angles
-        // that both closed forms assume.
-        if r.kappa < 0.9 || r.omega < 1.5 {
-            assert!(
-                r.dc[2].abs() < r.d[2].abs(),
-                "{case}: ΔP {} vs {}",
-                r.dc[2],
-                r.d[2]
-            );
+        // 7. Power: closer than the paper in every case up to ω = 1.5 (at
+        // ω = 2 not at A = 6, κ = 0.9: −29.9 % against +19.0 %).
+        if r.omega <= GOAL_OMEGA.1 {
+            assert!(r.dc[2].abs() < r.d[2].abs(), "{case}: ΔP {} vs {}", r.dc[2], r.d[2]);
         }
-        // 8. With κ ≤ 0.5 in the goal region: |ΔP| ≤ 7 % and |ΔT*| ≤ 14 %
-        // (measured 6.5 % and 13.7 %, both at A = 6, ω = 1.5, κ = 0: the
-        // lag on the mean chord over-corrects the rigid wing a little).
-        if r.in_goal_region() && r.kappa <= 0.5 {
-            assert!(r.dc[2].abs() <= 7.0, "{case}: ΔP {}", r.dc[2]);
-            assert!(r.dc[1].abs() <= 14.0, "{case}: ΔT* {}", r.dc[1]);
+        if r.in_goal_region() {
+            if r.kappa <= 0.5 {
+                // 8. κ ≤ 0.5: |ΔP| ≤ 7 % and |ΔT*| ≤ 14 % (measured 6.6 % and
+                // 13.7 %, both at A = 6, ω = 1.5, κ = 0: the lag on the mean
+                // chord over-corrects the rigid wing as ω grows).
+                assert!(r.dc[2].abs() <= 7.0, "{case}: ΔP {}", r.dc[2]);
+                assert!(r.dc[1].abs() <= 14.0, "{case}: ΔT* {}", r.dc[1]);
+            } else {
+                // 9. κ = 0.9: thrust within the goal (measured at most 5.7 %);
+                // power within 5 % for A ≥ 8 (measured 4.3 %), not at A = 6
+                // (down to −18.6 % at Φ = 0.35, ω = 1.5, where the unsteady
+                // pitch-rate and twisting-power terms the model lacks grow
+                // with the chord).
+                assert!(r.dc[1].abs() <= GOAL[1], "{case}: ΔT* {}", r.dc[1]);
+                if r.a >= 8.0 {
+                    assert!(r.dc[2].abs() <= 5.0, "{case}: ΔP {}", r.dc[2]);
+                }
+            }
         }
     }
 }
@@ -914,7 +916,7 @@ fn exact_geometry_cross_check() {
     // ᾱ_g0 = 0.05, κ = 0 and 0.5. The corrected model must be closer to it
     // than the paper's on mean lift and power, and within the issue's
     // goals there (measured: paper ΔL +4.7/+5.0 %, ΔT* +7.6/+10.8 %, ΔP
-    // +11.1/+12.0 %; corrected −1.2/−1.0 %, −5.1/−0.9 %, −0.7/+0.1 % at
+    // +11.1/+12.0 %; corrected −1.2/−0.8 %, −5.1/−1.2 %, −0.8/−0.3 % at
     // κ = 0/0.5). Heavy: about 4 s in release.
     if !heavy() {
         println!("skipped: set VLM_HEAVY=1");

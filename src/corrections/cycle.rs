@@ -27,7 +27,7 @@
 
 use std::f64::consts::PI;
 
-use super::finite_amplitude::Weight;
+use super::finite_amplitude::{self, Weight};
 use super::shed_wake::{self, LAGGED_MODES};
 use super::{Complex, Corrections};
 use crate::lifting_line::{var, Wing};
@@ -52,66 +52,179 @@ fn lag(x: &Signal, r: impl Fn(usize) -> Complex) -> Signal {
     y
 }
 
-/// Analyse one cycle with the corrections `c`, on `wing` (which carries
-/// the finite-chord correction when it was built with it).
-pub fn analyse_corrected(wing: &Wing, kin: &Kinematics, c: Corrections) -> Cycle {
-    use var::*;
-    let mut cycle = wingbeat::analyse(wing, kin);
-    let u = kin.load_signals();
-    let half_a = 0.5 * wing.aspect_ratio();
-    let ae = wing.series_aspect();
-    let w = if c.finite_amplitude {
-        Weight::cos_of(&kin.flap_angle)
-    } else {
-        Weight::ONE
-    };
-    let factors = c.shed_wake.then(|| {
-        shed_wake::mode_factors(
-            ae,
-            shed_wake::reduced_frequency(kin.omega, wing.aspect_ratio()),
-        )
-    });
+/// The wing's constants and the lag at one frequency: what the corrected
+/// means need besides the signals.
+#[derive(Debug, Clone)]
+pub(super) struct Core {
+    half_a: f64,
+    ae: f64,
+    factors: Option<[[Complex; LAGGED_MODES]; HARMONICS]>,
+    /// Induced-drag form entries over (α0, α1) [ρSv²].
+    induced: [[f64; 2]; 2],
+    /// Per lagged mode: A_n, c_n, I_1n and the shapes of y⁰…y³.
+    modes: [(f64, f64, f64, [f64; 4]); LAGGED_MODES],
+    finite_amplitude: bool,
+}
 
-    // Quasi-steady drag with the weight: Σ Q_ij⟨u_i u_j w⟩ (α0, α1 only).
-    let d = &wing.forms().induced_drag.0;
-    let mut drag = 0.0;
-    for i in [ALPHA0, ALPHA1] {
-        for j in [ALPHA0, ALPHA1] {
-            drag += d[i][j] * w.mean_product(&u[i], &u[j]);
+/// The corrected parts of the cycle means.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Parts {
+    /// Mean lift [ρSv²].
+    pub(super) lift: f64,
+    /// Change of the mean power from the quasi-steady linear value [ρSv³].
+    pub(super) power_change: f64,
+    /// Mean drag D = P − T, the induced drag with the shed wake's energy [ρSv²].
+    pub(super) drag: f64,
+}
+
+impl Core {
+    /// For the wing `wing` at frequency ω [-] with corrections `c`.
+    pub(super) fn new(wing: &Wing, omega: f64, c: Corrections) -> Core {
+        use var::*;
+        let ae = wing.series_aspect();
+        let factors = c.shed_wake.then(|| {
+            shed_wake::mode_factors(ae, shed_wake::reduced_frequency(omega, wing.aspect_ratio()))
+        });
+        let d = &wing.forms().induced_drag.0;
+        let mut modes = [(0.0, 0.0, 0.0, [0.0; 4]); LAGGED_MODES];
+        for (m, mode) in modes.iter_mut().enumerate() {
+            let n = 2 * m as u32 + 1;
+            *mode = (
+                series::a_n(ae, n),
+                series::c_n(n),
+                series::i_1n(n),
+                [0, 1, 2, 3].map(|k| finite_amplitude::shape(k, n)),
+            );
+        }
+        Core {
+            half_a: 0.5 * wing.aspect_ratio(),
+            ae,
+            factors,
+            induced: [
+                [d[ALPHA0][ALPHA0], d[ALPHA0][ALPHA1]],
+                [d[ALPHA1][ALPHA0], d[ALPHA1][ALPHA1]],
+            ],
+            modes,
+            finite_amplitude: c.finite_amplitude,
         }
     }
-    let one = Signal::constant(1.0);
-    let mut lift = 0.0;
-    let mut power_change = 0.0;
-    for m in 0..LAGGED_MODES {
-        let n = 2 * m as u32 + 1;
-        let delta_n1 = if n == 1 { 1.0 } else { 0.0 };
-        let drive = u[ALPHA0].combine(delta_n1, &u[ALPHA1], series::c_n(n));
-        let qs = drive.combine(series::a_n(ae, n), &one, 0.0);
-        let a = match &factors {
+
+    /// The drive of mode m: δ_n1·α0 + c_n·α1 (linear) and with the
+    /// third-order terms of the exact normal wash (`extra`, the
+    /// coefficients of y⁰…y³), and the harmonic-lagged a_n of the latter.
+    fn mode(
+        &self,
+        m: usize,
+        u: &[Signal; var::LEN],
+        extra: Option<&[Signal; 4]>,
+    ) -> (Signal, Signal, Signal) {
+        let (an, cn, _, shapes) = self.modes[m];
+        let delta_n1 = if m == 0 { 1.0 } else { 0.0 };
+        let linear = u[var::ALPHA0].combine(delta_n1, &u[var::ALPHA1], cn);
+        let mut drive = linear;
+        if let Some(e) = extra {
+            for (k, term) in e.iter().enumerate() {
+                drive = drive.combine(1.0, term, shapes[k]);
+            }
+        }
+        let qs = drive.combine(an, &drive, 0.0);
+        let a = match &self.factors {
             Some(f) => lag(&qs, |j| f[j][m]),
             None => qs,
         };
-        if n == 1 {
-            lift = half_a * PI * w.mean_product(&a, &one);
+        (linear, drive, a)
+    }
+
+    /// The mean lift alone [ρSv²] (mode 1): (A/2)·π·⟨a_1·w⟩.
+    pub(super) fn lift(
+        &self,
+        u: &[Signal; var::LEN],
+        w: &Weight,
+        extra: Option<&[Signal; 4]>,
+    ) -> f64 {
+        let (_, _, a) = self.mode(0, u, extra);
+        self.half_a * PI * w.mean_product(&a, &Signal::constant(1.0))
+    }
+
+    /// Lift, power change and drag for the load signals `u`, the weight
+    /// cos ϕ (`w`, or 1) and the third-order angle terms (`extra`).
+    pub(super) fn parts(
+        &self,
+        u: &[Signal; var::LEN],
+        w: &Weight,
+        extra: Option<&[Signal; 4]>,
+    ) -> Parts {
+        use var::*;
+        let (i0, i1) = (ALPHA0, ALPHA1);
+        let mut drag = 0.0;
+        for (r, i) in [i0, i1].into_iter().enumerate() {
+            for (c, j) in [i0, i1].into_iter().enumerate() {
+                drag += self.induced[r][c] * w.mean_product(&u[i], &u[j]);
+            }
         }
-        if factors.is_some() {
-            let change = a.combine(1.0, &qs, -1.0);
-            power_change += half_a
-                * (-4.0 * series::i_1n(n) * u[FLAP_RATE].mean_product(&change)
-                    - delta_n1 * PI * u[HEAVE_RATE].mean_product(&change));
-            drag += half_a
-                * PI
-                * (w.mean_product(&a, &drive)
-                    - 0.5 * ae * w.mean_product(&a, &a)
-                    - n as f64 * w.mean_product(&qs, &qs));
+        let changed = self.factors.is_some() || extra.is_some();
+        let one = Signal::constant(1.0);
+        let (mut lift, mut power_change) = (0.0, 0.0);
+        for m in 0..LAGGED_MODES {
+            let n = 2 * m + 1;
+            let (an, _, i1n, _) = self.modes[m];
+            let (linear, drive, a) = self.mode(m, u, extra);
+            if m == 0 {
+                lift = self.half_a * PI * w.mean_product(&a, &one);
+            }
+            if changed {
+                let qs_linear = linear.combine(an, &linear, 0.0);
+                let change = a.combine(1.0, &qs_linear, -1.0);
+                let delta_n1 = if m == 0 { 1.0 } else { 0.0 };
+                power_change += self.half_a
+                    * (-4.0 * i1n * u[FLAP_RATE].mean_product(&change)
+                        - delta_n1 * PI * u[HEAVE_RATE].mean_product(&change));
+                drag += self.half_a
+                    * PI
+                    * (w.mean_product(&a, &drive)
+                        - 0.5 * self.ae * w.mean_product(&a, &a)
+                        - n as f64 * w.mean_product(&qs_linear, &qs_linear));
+            }
+        }
+        Parts {
+            lift,
+            power_change,
+            drag,
         }
     }
+
+    /// The weight cos ϕ(t) of the flap signal, or 1 without the finite-
+    /// amplitude correction.
+    pub(super) fn weight(&self, flap: &Signal) -> Weight {
+        if self.finite_amplitude {
+            Weight::cos_of(flap)
+        } else {
+            Weight::ONE
+        }
+    }
+
+    /// The third-order angle terms of `kin`, or None without the finite-
+    /// amplitude correction.
+    pub(super) fn extra(&self, kin: &Kinematics) -> Option<[Signal; 4]> {
+        self.finite_amplitude
+            .then(|| finite_amplitude::exact_angle_terms(kin))
+    }
+}
+
+/// Analyse one cycle with the corrections `c`, on `wing` (which carries
+/// the finite-chord correction when it was built with it).
+pub fn analyse_corrected(wing: &Wing, kin: &Kinematics, c: Corrections) -> Cycle {
+    let mut cycle = wingbeat::analyse(wing, kin);
+    let u = kin.load_signals();
+    let core = Core::new(wing, kin.omega, c);
+    let w = core.weight(&kin.flap_angle);
+    let extra = core.extra(kin);
+    let p = core.parts(&u, &w, extra.as_ref());
     let mean = &mut cycle.mean;
-    mean.lift = lift;
-    mean.power += power_change;
-    mean.induced_drag = drag;
-    mean.thrust = mean.power - drag;
+    mean.lift = p.lift;
+    mean.power += p.power_change;
+    mean.induced_drag = p.drag;
+    mean.thrust = mean.power - p.drag;
     if c.finite_amplitude {
         cycle.glide_thrust *= kin.flap_angle.mean.cos();
     }
@@ -192,39 +305,67 @@ mod tests {
     }
 
     #[test]
-    fn finite_amplitude_vanishes_as_the_flap_angle_goes_to_zero() {
-        // The weight is 1 − O(ϕ²): relative change of lift below ϕ_max².
+    fn finite_amplitude_vanishes_with_the_angles() {
+        // Every angle of the wingbeat scaled by ε: the lift is O(ε) and the
+        // correction O(ε³) (the weight 1 − O(ϕ²), the third-order angle
+        // terms), so its relative size falls as ε²: the ratio between
+        // ε = 0.1 and 0.01 is 1e-2 to within the next order (allowed
+        // 0.8e-2 to 1.2e-2), and the power likewise.
         let wing = Wing::new(8.0).unwrap();
-        for phi in [0.1, 1e-3, 1e-5] {
-            let mut kin = beat(0.8, phi);
-            kin.flap_angle.mean = 0.0;
+        let rel = |eps: f64| {
+            let kin = Wingbeat {
+                omega: 0.8,
+                flap_amplitude: 3.0 * eps,
+                twist_ratio: 0.4,
+                mean_root_twist: 0.6 * eps,
+                mean_twist_gradient: -0.2 * eps,
+                mean_flap_angle: eps,
+                ..Default::default()
+            }
+            .kinematics();
             let p = wingbeat::analyse(&wing, &kin);
             let f = analyse_corrected(&wing, &kin, only(true, false));
-            let rel = (f.mean.lift - p.mean.lift).abs() / p.mean.lift;
-            assert!(rel <= phi * phi / 4.0 * 1.01 + 1e-15, "Φ = {phi}: {rel}");
-            assert!(close(f.mean.power, p.mean.power, 1e-12));
-        }
+            (
+                (f.mean.lift / p.mean.lift - 1.0).abs(),
+                (f.mean.power / p.mean.power - 1.0).abs(),
+            )
+        };
+        let (l1, p1) = rel(0.1);
+        let (l2, p2) = rel(0.01);
+        assert!(
+            l1 > 1e-4 && (0.8e-2..1.2e-2).contains(&(l2 / l1)),
+            "{l1} {l2}"
+        );
+        assert!(
+            p1 > 1e-4 && (0.8e-2..1.2e-2).contains(&(p2 / p1)),
+            "{p1} {p2}"
+        );
     }
 
     #[test]
     fn finite_amplitude_tilts_the_mean_lift_by_j0() {
-        // ϕ̄ = 0, α1 mean zero: ⟨L⟩ = L_paper·J0(Φ) exactly (the lift's
-        // harmonic has no partner in cos ϕ, whose odd harmonics vanish).
+        // ϕ̄ = 0, rigid wing, ᾱ1 = 0: the lift's harmonic has no partner in
+        // cos ϕ (whose odd harmonics vanish), and of the third-order angle
+        // terms only −α_g0³/6 has a mean, so exactly
+        // ⟨L⟩ = L_paper·J0(Φ)·(1 − α_g0²/6).
         let wing = Wing::new(6.0).unwrap();
+        let a = 0.05;
         let kin = Wingbeat {
             omega: 1.0,
             flap_amplitude: 0.35,
-            twist_ratio: 0.5,
-            mean_root_twist: 0.05,
+            mean_root_twist: a,
             ..Default::default()
         }
         .kinematics();
         let p = wingbeat::analyse(&wing, &kin);
         let f = analyse_corrected(&wing, &kin, only(true, false));
         let j0 = super::super::finite_amplitude::bessel_j(0, 0.35);
-        assert!(close(f.mean.lift, p.mean.lift * j0, 1e-13));
-        // The glide's induced drag is tilted the same way on average: with
-        // ᾱ0 doubled, the drag's excess scales as ᾱ0² (Φ²ᾱ0² terms).
+        assert!(close(
+            f.mean.lift,
+            p.mean.lift * j0 * (1.0 - a * a / 6.0),
+            1e-13
+        ));
+        // The glide's induced drag is tilted the same way on average.
         assert!(f.mean.induced_drag < p.mean.induced_drag);
     }
 

@@ -25,13 +25,25 @@
 //! 1–4, enough for exact cycle means of its product with two signals of two
 //! harmonics each. Limit: Φ → 0 and ϕ̄ → 0 give the weight 1, the paper.
 //!
-//! Not included: the flap angle's effect on the boundary condition (the
-//! downwash's normal component w·cos ϕ in the angle of attack, a change of
-//! order Φ²·α_i/α, below 0.3 % of the lift for A ≥ 6 and Φ ≤ 0.35) and on
-//! the mutual induction of the two wings (both absent from the project's
-//! small-amplitude lattice too).
+//! The boundary condition, exactly in the twist. The section pitched by
+//! α_g = α_g0 + τ + α_g1·y about the flapped span meets the freestream at
+//! its geometric angle and the flap's relative wind ϕ'y along the flapped
+//! normal, so the normal wash per unit speed is sin α_g + ϕ'y·cos α_g, not
+//! the linear α_g + ϕ'y (seed eqs. 4.4–4.5). To third order, with
+//! g0 = α_g0 + τ, g1 = α_g1 and x = ϕ'y, the difference is
+//! −(g0 + g1y)³/6 − ϕ'y(g0 + g1y)²/2, a cubic in y whose coefficients
+//! [`exact_angle_terms`] gives as signals. Its projection on the lifting
+//! line's modes uses the sine coefficients of sinθ·|cosθ|^k ([`shape`]).
+//! It matters where the twist swings far: at κ = 0.9 and Φω = 0.5 the
+//! cubic nearly cancels the small residual angle (1 − κ)ϕ'y at the tip.
+//!
+//! Not included: the flap angle's effect on the downwash in the boundary
+//! condition (its normal component w·cos ϕ, a change of order Φ²·α_i/α,
+//! below 0.3 % of the lift for A ≥ 6 and Φ ≤ 0.35), the body pitch and
+//! heave in the cubic terms, and the mutual induction of the two wings (all
+//! absent from the project's small-amplitude lattice too).
 
-use crate::wingbeat::{Signal, HARMONICS};
+use crate::wingbeat::{Kinematics, Signal, HARMONICS};
 
 /// Harmonics carried by a [`Weight`]: twice a [`Signal`]'s.
 pub const WEIGHT_HARMONICS: usize = 2 * HARMONICS;
@@ -105,6 +117,101 @@ impl Weight {
             }
         }
         m
+    }
+}
+
+/// The product of two signals, truncated to [`HARMONICS`] harmonics: exact
+/// in its mean and harmonics up to 2 when the factors have first harmonics
+/// only (their product has two), and for a product of three such signals
+/// when the first two are multiplied first (the dropped harmonics 3 and 4
+/// of a product of two would only reach harmonics 1–2 through a factor
+/// with a second harmonic).
+pub fn product(x: &Signal, y: &Signal) -> Signal {
+    // Complex amplitudes X_j (j = −2..2) as in Weight::mean_product.
+    let amp = |s: &Signal, j: i32| -> (f64, f64) {
+        let k = j.unsigned_abs() as usize;
+        if k == 0 {
+            return (s.mean, 0.0);
+        }
+        let sign = if j > 0 { -1.0 } else { 1.0 };
+        (0.5 * s.cos[k - 1], sign * 0.5 * s.sin[k - 1])
+    };
+    let h = HARMONICS as i32;
+    let mut out = Signal::default();
+    for m in 0..=h {
+        // Z_m = Σ_{j + l = m} X_j Y_l.
+        let (mut zr, mut zi) = (0.0, 0.0);
+        for j in -h..=h {
+            let l = m - j;
+            if l.abs() > h {
+                continue;
+            }
+            let (xr, xi) = amp(x, j);
+            let (yr, yi) = amp(y, l);
+            zr += xr * yr - xi * yi;
+            zi += xr * yi + xi * yr;
+        }
+        if m == 0 {
+            out.mean = zr;
+        } else {
+            // Z_m = (c − i s)/2.
+            out.cos[m as usize - 1] = 2.0 * zr;
+            out.sin[m as usize - 1] = -2.0 * zi;
+        }
+    }
+    out
+}
+
+/// The coefficients of y⁰…y³ of the third-order difference between the
+/// exact normal wash sin α_g + ϕ'y·cos α_g and its linear form α_g + ϕ'y,
+/// as signals [rad]: with g0 = α_g0 + τ, g1 = α_g1,
+/// - y⁰: −g0³/6
+/// - y¹: −g0²·(g1 + ϕ')/2
+/// - y²: −g0·g1²/2 − g0·g1·ϕ'
+/// - y³: −g1³/6 − g1²·ϕ'/2
+pub fn exact_angle_terms(kin: &Kinematics) -> [Signal; 4] {
+    let g0 = kin.root_twist.combine(1.0, &kin.pitch, 1.0);
+    let g1 = kin.twist_gradient;
+    let rate = kin.flap_rate;
+    let g00 = product(&g0, &g0);
+    let g11 = product(&g1, &g1);
+    let g01 = product(&g0, &g1);
+    let zero = Signal::default();
+    [
+        product(&g00, &g0).combine(-1.0 / 6.0, &zero, 0.0),
+        product(&g00, &g1.combine(1.0, &rate, 1.0)).combine(-0.5, &zero, 0.0),
+        product(&g11, &g0).combine(-0.5, &product(&g01, &rate), -1.0),
+        product(&g11, &g1).combine(-1.0 / 6.0, &product(&g11, &rate), -0.5),
+    ]
+}
+
+/// The sine coefficient of sin nθ (odd n) in sinθ·|cosθ|^k, k = 0…3: the
+/// drive of mode n per unit coefficient of y^k in the angle of attack
+/// (y = |cosθ|). k = 0: δ_n1; k = 1: c_n (seed eq. 4.9); k = 2: ¼ for
+/// n = 1 and 3 (sinθ cos²θ = ¼ sinθ + ¼ sin3θ); k = 3: −(4/π)·(¼J(2,n) +
+/// ⅛J(4,n)) with J(m,n) = ∫_{π/2}^{π} sin mθ sin nθ dθ
+/// = ½[sin((m+n)π/2)/(m+n) − sin((m−n)π/2)/(m−n)], from
+/// sinθ cos³θ = ¼ sin2θ + ⅛ sin4θ.
+pub fn shape(k: u32, n: u32) -> f64 {
+    match k {
+        0 => f64::from(u8::from(n == 1)),
+        1 => crate::series::c_n(n),
+        2 => {
+            if n == 1 || n == 3 {
+                0.25
+            } else {
+                0.0
+            }
+        }
+        _ => {
+            let j = |m: i32, n: i32| {
+                let half =
+                    |p: i32| (f64::from(p) * std::f64::consts::FRAC_PI_2).sin() / f64::from(p);
+                0.5 * (half(m + n) - half(m - n))
+            };
+            let n = n as i32;
+            -4.0 / std::f64::consts::PI * (0.25 * j(2, n) + 0.125 * j(4, n))
+        }
     }
 }
 
@@ -237,6 +344,90 @@ mod tests {
         };
         let w = Weight::cos_of(&flap);
         assert!((w.mean_product(&y, &y) - brute(&y, &y, &flap)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn products_and_shapes_against_quadrature() {
+        // The truncated product of first harmonics is exact (brute force
+        // over 64 samples, exact for these trigonometric polynomials).
+        let x = Signal::first(0.3, 0.2, -0.1);
+        let y = Signal::first(-0.1, 0.4, 0.3);
+        let p = product(&x, &y);
+        for i in 0..64 {
+            let t = 2.0 * PI * i as f64 / 64.0;
+            assert!((p.at(1.0, t) - x.at(1.0, t) * y.at(1.0, t)).abs() < 1e-15);
+        }
+        // The shapes: (2/π)∫₀^π sinθ|cosθ|^k sin nθ dθ by Simpson's rule on
+        // 20000 panels (the integrand's kink at π/2 is a panel edge; error
+        // below 1e-10).
+        for k in 0..4 {
+            for n in [1u32, 3, 5, 7, 9] {
+                let m = 20000;
+                let h = PI / m as f64;
+                let f = |t: f64| t.sin() * t.cos().abs().powi(k as i32) * (n as f64 * t).sin();
+                let mut s = f(0.0) + f(PI);
+                for i in 1..m {
+                    s += f(i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
+                }
+                let quad = 2.0 / PI * s * h / 3.0;
+                assert!(
+                    (shape(k, n) - quad).abs() < 1e-9,
+                    "k = {k}, n = {n}: {} vs {quad}",
+                    shape(k, n)
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn exact_angle_terms_match_the_exact_normal_wash() {
+        // At a sampled time and span station, the linear angle plus the
+        // terms equals sin α_g + ϕ'y cos α_g to third order: the remainder
+        // is of fifth order, g⁵/120 + |x|g⁴/24 ≤ 4.1e-5 here (|g| ≤ 0.25,
+        // |x| = |ϕ'y| ≤ 0.2), against cubic terms of about 1e-2.
+        let kin = crate::wingbeat::Wingbeat {
+            omega: 1.5,
+            flap_amplitude: 0.13,
+            twist_ratio: 0.9,
+            mean_root_twist: 0.05,
+            mean_twist_gradient: 0.02,
+            ..Default::default()
+        }
+        .kinematics();
+        // Compared harmonic by harmonic (the signals carry the mean and
+        // harmonics 1–2; the cubic's third harmonic is dropped), by a
+        // 64-sample DFT of the exact difference at each station.
+        let terms = exact_angle_terms(&kin);
+        let n = 64;
+        for y in [0.2, 0.6, 1.0] {
+            let mut dft = Signal::default();
+            for i in 0..n {
+                let t = 2.0 * PI * i as f64 / (n as f64 * kin.omega);
+                let st = kin.state_at(t);
+                let g = st.root_twist + st.pitch + st.twist_gradient * y;
+                let d = g.sin() + st.flap_rate * y * g.cos() - (g + st.flap_rate * y);
+                let p = kin.omega * t;
+                dft.mean += d / n as f64;
+                for k in 0..HARMONICS {
+                    let (sk, ck) = ((k + 1) as f64 * p).sin_cos();
+                    dft.cos[k] += 2.0 * d * ck / n as f64;
+                    dft.sin[k] += 2.0 * d * sk / n as f64;
+                }
+            }
+            let mut sum = Signal::default();
+            for (k, term) in terms.iter().enumerate() {
+                sum = sum.combine(1.0, term, y.powi(k as i32));
+            }
+            let diff = dft.combine(1.0, &sum, -1.0);
+            let worst = diff
+                .cos
+                .iter()
+                .chain(&diff.sin)
+                .fold(diff.mean.abs(), |m, c| m.max(c.abs()));
+            assert!(worst < 5e-5, "y = {y}: {diff:?}");
+            // And the terms are not negligible: the cubic matters.
+            assert!(y < 1.0 || sum.amplitude() > 1e-3, "{sum:?}");
+        }
     }
 
     #[test]

@@ -1,25 +1,16 @@
-//! The corrected model's cycle means for the tethered standard wingbeat in
-//! closed form, for fast trims: O(1) per (ᾱ_g0, Φ) after an O(1) set-up
-//! per frequency (one Theodorsen function).
-//!
-//! The formulas are those of `cycle` (see there) specialised to α0 = a
-//! constant, α1 = ᾱ1 + (1 − κ)ϕ', ϕ = ϕ̄ + Φ cos ωt, h' = 0. With
-//! complex amplitudes (x(t) = x̄ + Re[X e^{iωt}]), ϕ' has amplitude iq,
-//! q = Φω, and the weight cos ϕ has mean w̄ = cos ϕ̄·J0(Φ) and cosine
-//! harmonics W1 = −2 sin ϕ̄·J1(Φ), W2 = −2 cos ϕ̄·J2(Φ) (Jacobi–Anger).
-//! For first-harmonic x, y:
-//!
-//! ⟨x y w⟩ = w̄(x̄ȳ + ½Re XY*) + ½W1(x̄ Re Y + ȳ Re X) + ¼W2 Re XY.  (eq. T)
+//! The corrected model's cycle means for the tethered standard wingbeat,
+//! for fast trims: the frequency-dependent set-up (the Theodorsen function
+//! and the mode factors, `cycle::Core`) once per speed, then the means at
+//! any (ᾱ_g0, Φ) from the wingbeat's signals without the full cycle
+//! analysis (no moments, no side force, no largest section lift).
 //!
 //! `tests` checks every mean against `cycle::analyse_corrected`.
 
-use std::f64::consts::PI;
-
-use super::finite_amplitude::bessel_j;
-use super::shed_wake::{self, LAGGED_MODES};
-use super::{Complex, Corrections};
+use super::cycle::Core;
+use super::finite_amplitude::Weight;
+use super::Corrections;
 use crate::lifting_line::{var, Wing};
-use crate::series;
+use crate::wingbeat::Wingbeat;
 
 /// The cycle means of one wing [ρSv², ρSv³].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,52 +25,23 @@ pub struct Means {
     pub glide_thrust: f64,
 }
 
-/// A first-harmonic signal: mean and complex amplitude.
-#[derive(Debug, Clone, Copy)]
-struct Harm {
-    mean: f64,
-    amp: Complex,
-}
-
-/// The weight cos ϕ: mean and cosine harmonics 1, 2.
-#[derive(Debug, Clone, Copy)]
-struct W3 {
-    mean: f64,
-    c1: f64,
-    c2: f64,
-}
-
-impl W3 {
-    /// Eq. T.
-    fn triple(&self, x: Harm, y: Harm) -> f64 {
-        let xy_conj = x.amp * y.amp.conj();
-        let xy = x.amp * y.amp;
-        self.mean * (x.mean * y.mean + 0.5 * xy_conj.re)
-            + 0.5 * self.c1 * (x.mean * y.amp.re + y.mean * x.amp.re)
-            + 0.25 * self.c2 * xy.re
-    }
-}
-
 /// The tethered standard wingbeat at one frequency, on one wing.
 #[derive(Debug, Clone)]
 pub struct Tethered {
-    corrections: Corrections,
+    core: Core,
+    finite_amplitude: bool,
     omega: f64,
-    half_a: f64,
-    ae: f64,
-    /// 1 − κ.
-    kappa_c: f64,
-    /// ᾱ1 [rad].
-    alpha1: f64,
-    /// (sin ϕ̄, cos ϕ̄).
-    flap_mean: (f64, f64),
+    twist_ratio: f64,
+    mean_twist_gradient: f64,
+    mean_flap_angle: f64,
     /// Induced-drag form entries d00, d01, d11 [ρSv²].
     induced: (f64, f64, f64),
-    /// Quasi-steady power per (1 − κ)q² [ρSv³].
+    /// Quasi-steady power per (1 − κ)q², q = Φω [ρSv³]: (A/2)·(16/π)·S2/2.
     power_qs: f64,
-    /// A_n, c_n and R_n (harmonic 1) of the lagged modes.
-    modes: [(f64, f64, Complex); LAGGED_MODES],
 }
+
+/// Secant steps of [`Tethered::root_angle`] at most.
+const ROOT_STEPS: usize = 30;
 
 impl Tethered {
     /// Set up for dimensionless frequency ω, twist ratio κ, mean twist
@@ -92,131 +54,109 @@ impl Tethered {
         mean_twist_gradient: f64,
         mean_flap_angle: f64,
     ) -> Tethered {
-        let ae = wing.series_aspect();
-        let k = shed_wake::reduced_frequency(omega, wing.aspect_ratio());
-        let theo = if c.shed_wake {
-            shed_wake::theodorsen(k)
-        } else {
-            Complex::real(1.0)
-        };
-        let mut modes = [(0.0, 0.0, Complex::real(1.0)); LAGGED_MODES];
-        for (m, mode) in modes.iter_mut().enumerate() {
-            let n = 2 * m as u32 + 1;
-            *mode = (
-                series::a_n(ae, n),
-                series::c_n(n),
-                shed_wake::mode_factor(ae, n, theo),
-            );
-        }
         let d = &wing.forms().induced_drag.0;
-        let half_a = 0.5 * wing.aspect_ratio();
         Tethered {
-            corrections: c,
+            core: Core::new(wing, omega, c),
+            finite_amplitude: c.finite_amplitude,
             omega,
-            half_a,
-            ae,
-            kappa_c: 1.0 - twist_ratio,
-            alpha1: mean_twist_gradient,
-            flap_mean: mean_flap_angle.sin_cos(),
+            twist_ratio,
+            mean_twist_gradient,
+            mean_flap_angle,
             induced: (
                 d[var::ALPHA0][var::ALPHA0],
                 d[var::ALPHA0][var::ALPHA1],
                 d[var::ALPHA1][var::ALPHA1],
             ),
-            // (A/2)·(16/π)·S2·⟨ϕ'α1⟩ with ⟨ϕ'α1⟩ = (1 − κ)q²/2.
-            power_qs: half_a * 8.0 / PI * wing.sums().s2,
-            modes,
+            power_qs: 0.5 * wing.aspect_ratio() * 8.0 / std::f64::consts::PI * wing.sums().s2,
         }
     }
 
-    fn weight(&self, phi: f64) -> W3 {
-        if !self.corrections.finite_amplitude {
-            return W3 {
-                mean: 1.0,
-                c1: 0.0,
-                c2: 0.0,
-            };
+    fn beat(&self, a: f64, phi: f64) -> crate::wingbeat::Kinematics {
+        Wingbeat {
+            omega: self.omega,
+            flap_amplitude: phi,
+            twist_ratio: self.twist_ratio,
+            mean_root_twist: a,
+            mean_twist_gradient: self.mean_twist_gradient,
+            mean_flap_angle: self.mean_flap_angle,
+            ..Default::default()
         }
-        let (s, c) = self.flap_mean;
-        W3 {
-            mean: c * bessel_j(0, phi),
-            c1: -2.0 * s * bessel_j(1, phi),
-            c2: -2.0 * c * bessel_j(2, phi),
-        }
+        .kinematics()
     }
 
-    /// The lagged and quasi-steady harmonic of a_n per unit q (drive
-    /// amplitude c_n(1 − κ)·i per unit q).
-    fn mode_amp(&self, m: usize) -> (Complex, Complex) {
-        let (an, cn, r) = self.modes[m];
-        let h = Complex::new(0.0, cn * self.kappa_c * an);
-        (h * r, h)
+    /// The mean lift of one wing [ρSv²] at root angle a [rad], Φ [rad].
+    pub fn lift(&self, a: f64, phi: f64) -> f64 {
+        let kin = self.beat(a, phi);
+        self.lift_with(&kin, &self.core.weight(&kin.flap_angle))
+    }
+
+    fn lift_with(&self, kin: &crate::wingbeat::Kinematics, w: &Weight) -> f64 {
+        self.core
+            .lift(&kin.load_signals(), w, self.core.extra(kin).as_ref())
     }
 
     /// The mean root angle ᾱ_g0 [rad] at which one wing's mean lift is
-    /// `lift` [ρSv²] for flap amplitude Φ [rad] (the lift is linear in it).
-    pub fn root_angle(&self, lift: f64, phi: f64) -> f64 {
-        let w = self.weight(phi);
-        let q = phi * self.omega;
-        let (a1, c1, _) = self.modes[0];
-        let x1 = self.mode_amp(0).0.scale(q);
-        let per = self.half_a * PI;
-        (lift / per - 0.5 * w.c1 * x1.re) / (w.mean * a1) - c1 * self.alpha1
+    /// `lift` [ρSv²] for flap amplitude Φ [rad], by the secant method from
+    /// `guess` [rad] (the lift is linear in ᾱ_g0 but for the third-order
+    /// angle terms, so two steps are exact without them).
+    pub fn root_angle(&self, lift: f64, phi: f64, guess: f64) -> f64 {
+        self.root_angle_with(lift, phi, guess, &self.weight(phi))
+    }
+
+    /// The weight cos ϕ(t) at flap amplitude Φ [rad] (it depends on Φ and
+    /// ϕ̄ alone), to share between evaluations at one Φ.
+    pub fn weight(&self, phi: f64) -> Weight {
+        self.core.weight(&self.beat(0.0, phi).flap_angle)
+    }
+
+    /// [`Tethered::root_angle`] with the weight of this Φ.
+    pub fn root_angle_with(&self, lift: f64, phi: f64, guess: f64, w: &Weight) -> f64 {
+        let at = |a: f64| self.lift_with(&self.beat(a, phi), w) - lift;
+        let (mut x0, mut x1) = (guess, guess * (1.0 + 1e-3) + 1e-6);
+        let mut f0 = at(x0);
+        for _ in 0..ROOT_STEPS {
+            let f1 = at(x1);
+            let step = if f1 == f0 {
+                0.0
+            } else {
+                -f1 * (x1 - x0) / (f1 - f0)
+            };
+            if !step.is_finite() || step.abs() <= 1e-13 * (1.0 + x1.abs()) {
+                return x1 + if step.is_finite() { step } else { 0.0 };
+            }
+            (x0, f0) = (x1, f1);
+            x1 += step;
+        }
+        x1
     }
 
     /// The cycle means at mean root angle a = ᾱ_g0 [rad] and flap
     /// amplitude Φ [rad].
     pub fn means(&self, a: f64, phi: f64) -> Means {
-        let w = self.weight(phi);
+        self.means_with(a, phi, &self.weight(phi))
+    }
+
+    /// [`Tethered::means`] with the weight of this Φ.
+    pub fn means_with(&self, a: f64, phi: f64, w: &Weight) -> Means {
+        let kin = self.beat(a, phi);
+        let u = kin.load_signals();
+        let p = self.core.parts(&u, w, self.core.extra(&kin).as_ref());
+        // ⟨ϕ'·α1⟩ = (1 − κ)q²/2 of the quasi-steady power form.
         let q = phi * self.omega;
+        let power = self.power_qs * (1.0 - self.twist_ratio) * q * q + p.power_change;
         let (d00, d01, d11) = self.induced;
-        let b = self.alpha1;
-        let kq2 = (self.kappa_c * q).powi(2);
+        let b = self.mean_twist_gradient;
         let glide = d00 * a * a + 2.0 * d01 * a * b + d11 * b * b;
-        let mut drag = w.mean * glide + d11 * (0.5 * w.mean - 0.25 * w.c2) * kq2;
-        let mut power = self.power_qs * self.kappa_c * q * q;
-        let mut lift = 0.0;
-        for m in 0..LAGGED_MODES {
-            let n = 2 * m + 1;
-            let (an, cn, _) = self.modes[m];
-            let (x, x0) = self.mode_amp(m);
-            let (x, x0) = (x.scale(q), x0.scale(q));
-            let dmean = if n == 1 { a } else { 0.0 } + cn * b;
-            let a_lag = Harm {
-                mean: an * dmean,
-                amp: x,
-            };
-            if n == 1 {
-                lift = self.half_a * PI * (w.mean * a_lag.mean + 0.5 * w.c1 * x.re);
-            }
-            if self.corrections.shed_wake {
-                let a_qs = Harm {
-                    mean: an * dmean,
-                    amp: x0,
-                };
-                let drive = Harm {
-                    mean: dmean,
-                    amp: Complex::new(0.0, cn * self.kappa_c * q),
-                };
-                // ⟨ϕ' a_n⟩ = ½ q Im X_n.
-                power += self.half_a * (-4.0 * series::i_1n(n as u32)) * 0.5 * q * (x - x0).im;
-                drag += self.half_a
-                    * PI
-                    * (w.triple(a_lag, drive)
-                        - 0.5 * self.ae * w.triple(a_lag, a_lag)
-                        - n as f64 * w.triple(a_qs, a_qs));
-            }
-        }
-        let glide_scale = if self.corrections.finite_amplitude {
-            self.flap_mean.1
+        let scale = if self.finite_amplitude {
+            self.mean_flap_angle.cos()
         } else {
             1.0
         };
         Means {
-            lift,
-            thrust: power - drag,
+            lift: p.lift,
+            thrust: power - p.drag,
             power,
-            glide_thrust: -glide_scale * glide,
+            glide_thrust: -scale * glide,
         }
     }
 }
@@ -229,8 +169,8 @@ mod tests {
 
     #[test]
     fn closed_form_means_match_the_general_analysis() {
-        // Two implementations of the same formulas (eq. T against the
-        // general triple products): agreement to rounding, 1e-11 relative.
+        // The same formulas through the fast path (no full cycle analysis)
+        // and the general one: agreement to rounding, 1e-11 relative.
         for c in [
             Corrections::ALL,
             Corrections {
@@ -277,8 +217,8 @@ mod tests {
                     );
                 }
                 // The root angle inverts the lift.
-                let back = t.root_angle(m.lift, phi);
-                assert!((back - a).abs() < 1e-13, "{back}");
+                let back = t.root_angle(m.lift, phi, 0.5 * a);
+                assert!((back - a).abs() < 1e-12, "{back}");
             }
         }
     }

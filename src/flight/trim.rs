@@ -358,39 +358,69 @@ impl Flight {
         if p0.is_nan() || p0 > wingbeat::FLAP_AMPLITUDE_MAX {
             return Err(NoTrim::Amplitude(p0));
         }
+        let guess = std::cell::Cell::new(alpha0);
         let at = |phi: f64| {
-            let a = ev.root_angle(lift, phi);
-            let m = ev.means(a, phi);
+            let w = ev.weight(phi);
+            let a = ev.root_angle_with(lift, phi, guess.get(), &w);
+            guess.set(a);
+            let m = ev.means_with(a, phi, &w);
             (a, m, m.thrust - thrust)
         };
+        // The secant from the quasi-steady estimate (a few steps where the
+        // corrections are small); if it leaves [0, π] or stalls, a bracket
+        // and the Illinois method.
         let (mut x0, mut x1) = (p0, p0 * (1.0 + 1e-3) + 1e-9);
         let (_, _, mut f0) = at(x0);
-        for _ in 0..ITERATIONS {
+        for _ in 0..SECANT_STEPS {
             let (a, m, f1) = at(x1);
             let step = if f1 == f0 {
                 0.0
             } else {
                 -f1 * (x1 - x0) / (f1 - f0)
             };
-            if step.is_nan() {
-                return Err(NoTrim::NoThrust);
+            if !step.is_finite() {
+                break;
             }
             if step.abs() <= 1e-13 * x1.max(1e-3) {
                 return Ok((a, x1, m));
             }
             (x0, f0) = (x1, f1);
             x1 += step;
-            if x1 < 0.0 {
-                return Err(NoTrim::SteeperThanGlide);
-            }
-            if x1 > wingbeat::FLAP_AMPLITUDE_MAX {
-                return Err(NoTrim::Amplitude(x1));
+            if !(0.0..=wingbeat::FLAP_AMPLITUDE_MAX).contains(&x1) {
+                break;
             }
         }
-        let (a, m, _) = at(x1);
-        Ok((a, x1, m))
+        guess.set(alpha0);
+        // Bracket the amplitude: no flapping gives too little thrust (else
+        // the descent is steeper than the glide); grow from the quasi-
+        // steady estimate until the thrust suffices.
+        if at(0.0).2 >= 0.0 {
+            return Err(NoTrim::SteeperThanGlide);
+        }
+        let (mut lo, mut hi) = (0.0, p0.max(1e-6));
+        loop {
+            let f = at(hi).2;
+            if f.is_nan() {
+                return Err(NoTrim::NoThrust);
+            }
+            if f >= 0.0 {
+                break;
+            }
+            if hi >= wingbeat::FLAP_AMPLITUDE_MAX {
+                return Err(NoTrim::Amplitude(hi));
+            }
+            lo = hi;
+            hi = (1.5 * hi).min(wingbeat::FLAP_AMPLITUDE_MAX);
+        }
+        let phi = crate::solve::root(|phi| at(phi).2, lo, hi, 1e-13).ok_or(NoTrim::NoThrust)?;
+        let (a, m, _) = at(phi);
+        Ok((a, phi, m))
     }
 }
+
+/// Secant steps of the corrected tethered trim before it falls back to a
+/// bracket.
+const SECANT_STEPS: usize = 12;
 
 /// Largest number of secant steps of [`Flight::trim_general`].
 const ITERATIONS: usize = 40;
