@@ -789,7 +789,10 @@ fn check_physics(rows: &[Row]) {
 /// What the corrected model must show against the same VLM (issue #12).
 fn check_corrected(rows: &[Row]) {
     for r in rows {
-        let case = format!("A = {}, Φ = {}, ω = {}, κ = {}", r.a, r.phi, r.omega, r.kappa);
+        let case = format!(
+            "A = {}, Φ = {}, ω = {}, κ = {}",
+            r.a, r.phi, r.omega, r.kappa
+        );
         // 6. Mean lift: the finite-chord and finite-amplitude corrections
         // bring it within the goal of 4 % everywhere (measured at most
         // 3.7 %, at A = 6: Jones' E accounts for about half of the lattice's
@@ -799,7 +802,12 @@ fn check_corrected(rows: &[Row]) {
         // 7. Power: closer than the paper in every case up to ω = 1.5 (at
         // ω = 2 not at A = 6, κ = 0.9: −29.9 % against +19.0 %).
         if r.omega <= GOAL_OMEGA.1 {
-            assert!(r.dc[2].abs() < r.d[2].abs(), "{case}: ΔP {} vs {}", r.dc[2], r.d[2]);
+            assert!(
+                r.dc[2].abs() < r.d[2].abs(),
+                "{case}: ΔP {} vs {}",
+                r.dc[2],
+                r.d[2]
+            );
         }
         if r.in_goal_region() {
             if r.kappa <= 0.5 {
