@@ -135,6 +135,22 @@ impl Core {
         (linear, drive, a)
     }
 
+    /// The mean lift [ρSv²] of a mode-1 drive signal: (A/2)·π·A_1·⟨lag(d)·w⟩
+    /// (linear in the drive).
+    pub(super) fn lift_of_drive(&self, drive: &Signal, w: &Weight) -> f64 {
+        let qs = drive.combine(self.modes[0].0, drive, 0.0);
+        let a = match &self.factors {
+            Some(f) => lag(&qs, |j| f[j][0]),
+            None => qs,
+        };
+        self.half_a * PI * w.mean_product(&a, &Signal::constant(1.0))
+    }
+
+    /// The shapes of y⁰…y³ for mode 1.
+    pub(super) fn shapes_1(&self) -> [f64; 4] {
+        self.modes[0].3
+    }
+
     /// The mean lift alone [ρSv²] (mode 1): (A/2)·π·⟨a_1·w⟩.
     pub(super) fn lift(
         &self,

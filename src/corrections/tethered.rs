@@ -7,9 +7,10 @@
 //! `tests` checks every mean against `cycle::analyse_corrected`.
 
 use super::cycle::Core;
-use super::finite_amplitude::Weight;
+use super::finite_amplitude::{product, Weight};
 use super::Corrections;
 use crate::lifting_line::{var, Wing};
+use crate::wingbeat::Signal;
 use crate::wingbeat::Wingbeat;
 
 /// The cycle means of one wing [ρSv², ρSv³].
@@ -109,8 +110,54 @@ impl Tethered {
         self.core.weight(&self.beat(0.0, phi).flap_angle)
     }
 
-    /// [`Tethered::root_angle`] with the weight of this Φ.
+    /// The mean lift at Φ as the cubic ℓ0 + ℓ1·a + ℓ2·a² + ℓ3·a³ in the
+    /// root angle a (exact: α0 = a enters the linear drive once and the
+    /// third-order angle terms of `finite_amplitude` as −a³/6, −a²·α1/2 and
+    /// a·(−g1²/2 − g1·ϕ'), with g1 the twist gradient and α1 = g1 + ϕ').
+    fn lift_cubic(&self, phi: f64, w: &Weight) -> [f64; 4] {
+        let kin = self.beat(0.0, phi);
+        let (g1, rate) = (kin.twist_gradient, kin.flap_rate);
+        let alpha1 = kin.alpha1();
+        let c1 = crate::series::c_n(1);
+        let one = Signal::constant(1.0);
+        let zero = Signal::default();
+        let mut d = [alpha1.combine(c1, &zero, 0.0), one, zero, zero];
+        if self.finite_amplitude {
+            let s = self.core.shapes_1();
+            let g11 = product(&g1, &g1);
+            let q = g11.combine(-0.5, &product(&g1, &rate), -1.0);
+            let r = product(&g11, &g1).combine(-1.0 / 6.0, &product(&g11, &rate), -0.5);
+            d[0] = d[0].combine(1.0, &r, s[3]);
+            d[1] = one.combine(1.0, &q, s[2]);
+            d[2] = alpha1.combine(-0.5 * s[1], &zero, 0.0);
+            d[3] = Signal::constant(-s[0] / 6.0);
+        }
+        d.map(|x| self.core.lift_of_drive(&x, w))
+    }
+
+    /// [`Tethered::root_angle`] with the weight of this Φ: Newton's method
+    /// on [`Tethered::lift_cubic`] from `guess`, the secant on the full lift
+    /// if that fails.
     pub fn root_angle_with(&self, lift: f64, phi: f64, guess: f64, w: &Weight) -> f64 {
+        let l = self.lift_cubic(phi, w);
+        let mut x = guess;
+        for _ in 0..ROOT_STEPS {
+            let f = l[0] + x * (l[1] + x * (l[2] + x * l[3])) - lift;
+            let df = l[1] + x * (2.0 * l[2] + 3.0 * x * l[3]);
+            let step = -f / df;
+            if !step.is_finite() {
+                break;
+            }
+            x += step;
+            if step.abs() <= 1e-15 * (1.0 + x.abs()) {
+                return x;
+            }
+        }
+        self.root_angle_secant(lift, phi, guess, w)
+    }
+
+    /// The secant method on the full lift (the fallback).
+    fn root_angle_secant(&self, lift: f64, phi: f64, guess: f64, w: &Weight) -> f64 {
         let at = |a: f64| self.lift_with(&self.beat(a, phi), w) - lift;
         let (mut x0, mut x1) = (guess, guess * (1.0 + 1e-3) + 1e-6);
         let mut f0 = at(x0);
