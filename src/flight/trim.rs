@@ -354,9 +354,11 @@ impl Flight {
         if rate2.is_nan() || rate2 < 0.0 {
             return Err(NoTrim::SteeperThanGlide);
         }
-        let p0 = rate2.sqrt() / omega;
-        if p0.is_nan() || p0 > wingbeat::FLAP_AMPLITUDE_MAX {
-            return Err(NoTrim::Amplitude(p0));
+        // The quasi-steady amplitude (the corrections change it by tens of
+        // per cent at most), kept below π so that the search starts inside.
+        let p0 = (rate2.sqrt() / omega).min(0.9 * wingbeat::FLAP_AMPLITUDE_MAX);
+        if p0.is_nan() {
+            return Err(NoTrim::NoThrust);
         }
         let guess = std::cell::Cell::new(alpha0);
         let at = |phi: f64| {
