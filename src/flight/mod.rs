@@ -24,6 +24,7 @@ mod bird;
 mod climb;
 mod economy;
 mod envelope;
+mod free;
 mod range;
 mod trim;
 
@@ -40,9 +41,9 @@ pub use trim::{trim_warnings, NoTrim, Trim};
 
 use crate::corrections::{self, Model};
 use crate::error::Error;
-use crate::free_flight::{self, Body};
+use crate::free_flight::Body;
 use crate::lifting_line::{var, Wing};
-use crate::wingbeat::{self, Wingbeat};
+use crate::wingbeat::Wingbeat;
 use trim::Tethered;
 
 /// Tethered (body fixed) or free (body heaves and pitches) flight.
@@ -272,8 +273,11 @@ impl Flight {
         }
     }
 
-    /// Full cycle analysis (either mode) of the wingbeat of amplitude Φ.
-    fn cycle(&self, omega: f64, alpha0: f64, phi: f64) -> wingbeat::Cycle {
+    /// Full cycle analysis (either mode) of the wingbeat of amplitude Φ:
+    /// the general route, against which the trims' closed forms are tested,
+    /// and by which the corrected model trims in free flight.
+    fn cycle(&self, omega: f64, alpha0: f64, phi: f64) -> crate::wingbeat::Cycle {
+        use crate::free_flight;
         let kin = self.wingbeat(omega, alpha0, phi).kinematics();
         match self.mode {
             Mode::Tethered => corrections::analyse(&self.wing, &kin, self.model),

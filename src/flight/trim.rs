@@ -1,5 +1,6 @@
 //! Trim at one speed and climb angle, and its warnings.
 
+use super::free::{self, FreeCycle};
 use super::{Flight, Mode};
 use crate::corrections;
 use crate::free_flight;
@@ -17,6 +18,10 @@ pub enum NoTrim {
     SteeperThanGlide,
     /// The flap amplitude needed [rad] is beyond π.
     Amplitude(f64),
+    /// The corrected model needs a mean root angle [rad] beyond ±π/2, where
+    /// its third-order angle terms mean nothing (the paper's model has no
+    /// such limit).
+    RootAngle(f64),
 }
 
 impl NoTrim {
@@ -31,6 +36,10 @@ impl NoTrim {
             NoTrim::SteeperThanGlide => format!(
                 "{at}: the descent is steeper than the glide, so the wings need no flapping; use a \
                  larger (less negative) climbAngle"
+            ),
+            NoTrim::RootAngle(a) => format!(
+                "{at}: the corrected model needs a mean root angle of {a:.3} rad, beyond ±π/2; fly \
+                 faster or lighter (speed, bird.massKg), or use model \"paper\""
             ),
             NoTrim::Amplitude(phi) => format!(
                 "{at}: the thrust needed takes a flap amplitude of {phi:.3} rad, beyond π; fly \
@@ -220,9 +229,10 @@ impl Flight {
                     },
                 }
             }
-            Mode::Free => {
+            Mode::Free if !self.model.is_quadratic() => {
+                // The corrected model: trims by its cycle analyses.
                 let (a0, phi, c) = self.trim_general(omega, alpha0, lift, thrust)?;
-                alpha0 = a0;
+                alpha0 = checked_root_angle(a0)?;
                 Cycle {
                     phi,
                     power: c.mean.power,
@@ -230,6 +240,41 @@ impl Flight {
                     efficiency: c.efficiency,
                     efficiency_classic: c.efficiency_classic,
                     max_alpha: c.max_alpha,
+                }
+            }
+            Mode::Free => {
+                // ⟨T⟩ is exactly quadratic in Φ (super::free).
+                let cycle = FreeCycle::new(self, omega, alpha0);
+                let forms = self.wing.forms();
+                let thrust_of = cycle.quadratic(&forms.thrust);
+                let (c2, c1, c0) = (thrust_of.0, thrust_of.1, thrust_of.2 - thrust);
+                let disc = c1 * c1 - 4.0 * c2 * c0;
+                if c2.is_nan() || c2 <= 0.0 {
+                    return Err(NoTrim::NoThrust);
+                }
+                // No real root: less thrust is needed than any amplitude
+                // gives (a descent steeper than the glide).
+                if disc.is_nan() || disc < 0.0 {
+                    return Err(NoTrim::SteeperThanGlide);
+                }
+                let phi = (-c1 + disc.sqrt()) / (2.0 * c2);
+                if phi.is_nan() || phi < 0.0 {
+                    return Err(NoTrim::SteeperThanGlide);
+                }
+                if phi.is_nan() || phi > wingbeat::FLAP_AMPLITUDE_MAX {
+                    return Err(NoTrim::Amplitude(phi));
+                }
+                let power = free::at(cycle.quadratic(&forms.power), phi);
+                let mean_thrust = free::at(thrust_of, phi);
+                let (max_section_lift, max_alpha) = cycle.extremes(self, phi);
+                let flapping = power > wingbeat::POWER_FLOOR;
+                Cycle {
+                    phi,
+                    power,
+                    max_section_lift,
+                    efficiency: flapping.then(|| (mean_thrust - cycle.glide_thrust(self)) / power),
+                    efficiency_classic: flapping.then(|| mean_thrust / power),
+                    max_alpha,
                 }
             }
         };
@@ -354,11 +399,11 @@ impl Flight {
         if rate2.is_nan() || rate2 < 0.0 {
             return Err(NoTrim::SteeperThanGlide);
         }
-        // The quasi-steady amplitude (the corrections change it by tens of
-        // per cent at most), kept below π so that the search starts inside.
-        let p0 = (rate2.sqrt() / omega).min(0.9 * wingbeat::FLAP_AMPLITUDE_MAX);
-        if p0.is_nan() {
-            return Err(NoTrim::NoThrust);
+        // The quasi-steady amplitude: the corrections raise it (the lag
+        // costs thrust), so beyond π there is no trim either.
+        let p0 = rate2.sqrt() / omega;
+        if p0.is_nan() || p0 > wingbeat::FLAP_AMPLITUDE_MAX {
+            return Err(NoTrim::Amplitude(p0));
         }
         let guess = std::cell::Cell::new(alpha0);
         let at = |phi: f64| {
@@ -384,6 +429,7 @@ impl Flight {
                 break;
             }
             if step.abs() <= 1e-13 * x1.max(1e-3) {
+                checked_root_angle(a)?;
                 return Ok((a, x1, m));
             }
             (x0, f0) = (x1, f1);
@@ -416,7 +462,18 @@ impl Flight {
         }
         let phi = crate::solve::root(|phi| at(phi).2, lo, hi, 1e-13).ok_or(NoTrim::NoThrust)?;
         let (a, m, _) = at(phi);
+        checked_root_angle(a)?;
         Ok((a, phi, m))
+    }
+}
+
+/// The corrected trim's root angle, if within ±π/2 (the accepted range of
+/// a root twist, `lifting_line::ANGLE_MAX`).
+fn checked_root_angle(a: f64) -> Result<f64, NoTrim> {
+    if a.abs() <= crate::lifting_line::ANGLE_MAX {
+        Ok(a)
+    } else {
+        Err(NoTrim::RootAngle(a))
     }
 }
 
@@ -536,6 +593,49 @@ mod tests {
         assert!((t.max_section_lift - c.max_section_lift).abs() < 1e-12);
         assert!((t.efficiency.unwrap() - c.efficiency.unwrap()).abs() < 1e-12);
         assert!((t.efficiency_classic.unwrap() - c.efficiency_classic.unwrap()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn free_closed_form_matches_general_cycle() {
+        // The free trim's quadratic in Φ against the general route: the
+        // body response and a full cycle analysis of the trimmed wingbeat,
+        // with sweep (which adds the Φ-linear thrust term) and without,
+        // root off the centre of mass in both directions. Both are exact,
+        // so they agree to round-off (1e-12 relative).
+        for (sweep, aft, above) in [(0.0, 0.0, 0.0), (0.1, 0.01, 0.005), (0.05, -0.004, -0.01)] {
+            let b = Bird {
+                root_aft_m: aft,
+                root_above_m: above,
+                ..pigeon()
+            };
+            let s = Stroke {
+                mean_twist_gradient: 0.02,
+                sweep_amplitude: sweep,
+                sweep_phase: 0.7,
+                ..stroke(0.4)
+            };
+            let f = Flight::new(b, s, 1.1, Mode::Free).unwrap();
+            for (v, gamma) in [(9.0, 0.0), (13.0, 0.08), (18.0, -0.03)] {
+                let t = f.trim(v, gamma).unwrap();
+                let c = f.cycle(t.omega, t.root_angle, t.flap_amplitude);
+                let (lift, thrust) = f.requirements(v, gamma);
+                let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1e-3);
+                assert!(close(c.mean.thrust, thrust), "v={v}: thrust");
+                assert!(close(c.mean.lift, lift), "v={v}: lift");
+                let rho_sv3 = f.density * f.one_wing * v.powi(3);
+                assert!(
+                    close(t.power_required, 2.0 * c.mean.power * rho_sv3),
+                    "v={v}: power"
+                );
+                assert!(close(t.max_section_lift, c.max_section_lift), "v={v}: c_l");
+                assert!(
+                    close(t.efficiency.unwrap(), c.efficiency.unwrap()),
+                    "v={v}: η"
+                );
+                assert!(close(t.max_alpha.alpha0, c.max_alpha.alpha0), "v={v}: α0");
+                assert!(close(t.max_alpha.alpha1, c.max_alpha.alpha1), "v={v}: α1");
+            }
+        }
     }
 
     #[test]
