@@ -800,7 +800,7 @@ fn check_corrected(rows: &[Row]) {
         assert!(r.dc[0].abs() <= GOAL[0], "{case}: ΔL {}", r.dc[0]);
         assert!(r.dc[0].abs() < r.d[0].abs(), "{case}");
         // 7. Power: closer than the paper in every case up to ω = 1.5 (at
-        // ω = 2 not at A = 6, κ = 0.9: −29.9 % against +19.0 %).
+        // ω = 2 not at A = 6, κ = 0.9: −28.3 % against +19.0 %).
         if r.omega <= GOAL_OMEGA.1 {
             assert!(
                 r.dc[2].abs() < r.d[2].abs(),
@@ -811,20 +811,26 @@ fn check_corrected(rows: &[Row]) {
         }
         if r.in_goal_region() {
             if r.kappa <= 0.5 {
-                // 8. κ ≤ 0.5: |ΔP| ≤ 7 % and |ΔT*| ≤ 14 % (measured 6.6 % and
-                // 13.7 %, both at A = 6, ω = 1.5, κ = 0: the lag on the mean
-                // chord over-corrects the rigid wing as ω grows).
-                assert!(r.dc[2].abs() <= 7.0, "{case}: ΔP {}", r.dc[2]);
-                assert!(r.dc[1].abs() <= 14.0, "{case}: ΔT* {}", r.dc[1]);
+                // 8. κ ≤ 0.5: within the goals up to ω = 0.5 (measured |ΔT*|
+                // ≤ 6.8 %, |ΔP| ≤ 3.2 %); beyond, |ΔP| ≤ 5 % and |ΔT*| ≤ 12 %
+                // (measured 4.4 % and 11.6 %, both at A = 6, ω = 1.5, κ = 0:
+                // the lag over-corrects the rigid wing as ω grows).
+                let (p, t) = if r.omega <= 0.5 {
+                    (GOAL[2], GOAL[1])
+                } else {
+                    (5.0, 12.0)
+                };
+                assert!(r.dc[2].abs() <= p, "{case}: ΔP {}", r.dc[2]);
+                assert!(r.dc[1].abs() <= t, "{case}: ΔT* {}", r.dc[1]);
             } else {
-                // 9. κ = 0.9: thrust within the goal (measured at most 5.7 %);
-                // power within 5 % for A ≥ 8 (measured 4.3 %), not at A = 6
-                // (down to −18.6 % at Φ = 0.35, ω = 1.5, where the unsteady
+                // 9. κ = 0.9: thrust within the goal (measured at most 7.1 %);
+                // power within it for A ≥ 8 (measured 3.7 %), not at A = 6
+                // (down to −17.2 % at Φ = 0.35, ω = 1.5, where the unsteady
                 // pitch-rate and twisting-power terms the model lacks grow
                 // with the chord).
                 assert!(r.dc[1].abs() <= GOAL[1], "{case}: ΔT* {}", r.dc[1]);
                 if r.a >= 8.0 {
-                    assert!(r.dc[2].abs() <= 5.0, "{case}: ΔP {}", r.dc[2]);
+                    assert!(r.dc[2].abs() <= GOAL[2], "{case}: ΔP {}", r.dc[2]);
                 }
             }
         }
@@ -924,7 +930,7 @@ fn exact_geometry_cross_check() {
     // ᾱ_g0 = 0.05, κ = 0 and 0.5. The corrected model must be closer to it
     // than the paper's on mean lift and power, and within the issue's
     // goals there (measured: paper ΔL +4.7/+5.0 %, ΔT* +7.6/+10.8 %, ΔP
-    // +11.1/+12.0 %; corrected −1.2/−0.8 %, −5.1/−1.2 %, −0.8/−0.3 % at
+    // +11.1/+12.0 %; corrected −1.2/−0.8 %, −4.2/−0.3 %, +0.1/+0.6 % at
     // κ = 0/0.5). Heavy: about 4 s in release.
     if !heavy() {
         println!("skipped: set VLM_HEAVY=1");

@@ -19,9 +19,11 @@
 //! - drag D = (A/2)·⟨cos ϕ·∫Γδ dy⟩, the induced drag with the shed wake's
 //!   energy, and thrust T = P − D (the energy identity, kept).
 //!
-//! With the shed wake the harmonic part of a_n, n ≤ 2·LAGGED_MODES − 1, is
-//! multiplied by R_n (shed_wake eq. R); higher modes, side force, moments
-//! and the largest section lift stay quasi-steady (on the corrected wing).
+//! With the shed wake the harmonic part of (a_1, a_3, …, a_{2M−1}),
+//! M = LAGGED_MODES, is K·(d_1, …) with the lag matrix K of
+//! `shed_wake::lag_matrix` (each section lagged at its own reduced
+//! frequency); higher modes, side force, moments and the largest section
+//! lift stay quasi-steady (on the corrected wing).
 //! The glide thrust is −cos ϕ̄·D_i(ᾱ0, ᾱ1): the same wing at the mean
 //! angles and mean flap angle, not flapping.
 
@@ -38,27 +40,14 @@ use crate::wingbeat::{self, Cycle, Kinematics, Signal, HARMONICS};
 /// `wingbeat`).
 const POWER_FLOOR: f64 = 1e-300;
 
-/// The signal with harmonic j multiplied by the complex factor `r(j)`
-/// (j = 0 for the first harmonic): c − i·s ↦ r·(c − i·s), for
-/// x(t) = Re[(c − i s) e^{iωt}].
-fn lag(x: &Signal, r: impl Fn(usize) -> Complex) -> Signal {
-    let mut y = *x;
-    for j in 0..HARMONICS {
-        let f = r(j);
-        let (c, s) = (x.cos[j], x.sin[j]);
-        y.cos[j] = c * f.re + s * f.im;
-        y.sin[j] = s * f.re - c * f.im;
-    }
-    y
-}
-
 /// The wing's constants and the lag at one frequency: what the corrected
 /// means need besides the signals.
 #[derive(Debug, Clone)]
 pub(super) struct Core {
     half_a: f64,
     ae: f64,
-    factors: Option<[[Complex; LAGGED_MODES]; HARMONICS]>,
+    /// The lag matrices K of harmonics 1 and 2 (`shed_wake::lag_matrix`).
+    lag: Option<[[[Complex; LAGGED_MODES]; LAGGED_MODES]; HARMONICS]>,
     /// Induced-drag form entries over (α0, α1) [ρSv²].
     induced: [[f64; 2]; 2],
     /// Per lagged mode: A_n, c_n, I_1n and the shapes of y⁰…y³.
@@ -82,9 +71,10 @@ impl Core {
     pub(super) fn new(wing: &Wing, omega: f64, c: Corrections) -> Core {
         use var::*;
         let ae = wing.series_aspect();
-        let factors = c.shed_wake.then(|| {
-            shed_wake::mode_factors(ae, shed_wake::reduced_frequency(omega, wing.aspect_ratio()))
-        });
+        let k0 = shed_wake::root_reduced_frequency(omega, wing.aspect_ratio());
+        let lag = c
+            .shed_wake
+            .then(|| [1.0, 2.0].map(|j| shed_wake::lag_matrix(ae, j * k0)));
         let d = &wing.forms().induced_drag.0;
         let mut modes = [(0.0, 0.0, 0.0, [0.0; 4]); LAGGED_MODES];
         for (m, mode) in modes.iter_mut().enumerate() {
@@ -99,7 +89,7 @@ impl Core {
         Core {
             half_a: 0.5 * wing.aspect_ratio(),
             ae,
-            factors,
+            lag,
             induced: [
                 [d[ALPHA0][ALPHA0], d[ALPHA0][ALPHA1]],
                 [d[ALPHA1][ALPHA0], d[ALPHA1][ALPHA1]],
@@ -109,46 +99,61 @@ impl Core {
         }
     }
 
-    /// The drive of mode m: δ_n1·α0 + c_n·α1 (linear) and with the
+    /// The drives of the modes: δ_n1·α0 + c_n·α1 (linear) and with the
     /// third-order terms of the exact normal wash (`extra`, the
-    /// coefficients of y⁰…y³), and the harmonic-lagged a_n of the latter.
-    fn mode(
+    /// coefficients of y⁰…y³).
+    fn drives(
         &self,
-        m: usize,
         u: &[Signal; var::LEN],
         extra: Option<&[Signal; 4]>,
-    ) -> (Signal, Signal, Signal) {
-        let (an, cn, _, shapes) = self.modes[m];
-        let delta_n1 = if m == 0 { 1.0 } else { 0.0 };
-        let linear = u[var::ALPHA0].combine(delta_n1, &u[var::ALPHA1], cn);
-        let mut drive = linear;
-        if let Some(e) = extra {
-            for (k, term) in e.iter().enumerate() {
-                drive = drive.combine(1.0, term, shapes[k]);
+    ) -> ([Signal; LAGGED_MODES], [Signal; LAGGED_MODES]) {
+        let linear: [Signal; LAGGED_MODES] = std::array::from_fn(|m| {
+            let delta_n1 = if m == 0 { 1.0 } else { 0.0 };
+            u[var::ALPHA0].combine(delta_n1, &u[var::ALPHA1], self.modes[m].1)
+        });
+        let drive = std::array::from_fn(|m| {
+            let mut d = linear[m];
+            if let Some(e) = extra {
+                for (k, term) in e.iter().enumerate() {
+                    d = d.combine(1.0, term, self.modes[m].3[k]);
+                }
+            }
+            d
+        });
+        (linear, drive)
+    }
+
+    /// The Fourier coefficients a_n of the drives: A_n·d_n for the mean (and
+    /// for the harmonics without the shed wake), K·d for each harmonic with
+    /// it (x(t) = Re[(c − i s)e^{ijωt}] for harmonic j).
+    fn response(&self, drive: &[Signal; LAGGED_MODES]) -> [Signal; LAGGED_MODES] {
+        let mut a: [Signal; LAGGED_MODES] =
+            std::array::from_fn(|m| drive[m].combine(self.modes[m].0, &drive[m], 0.0));
+        if let Some(k) = &self.lag {
+            for (j, kj) in k.iter().enumerate() {
+                for (m, am) in a.iter_mut().enumerate() {
+                    let mut z = Complex::default();
+                    for (n, d) in drive.iter().enumerate() {
+                        z = z + kj[m][n] * Complex::new(d.cos[j], -d.sin[j]);
+                    }
+                    am.cos[j] = z.re;
+                    am.sin[j] = -z.im;
+                }
             }
         }
-        let qs = drive.combine(an, &drive, 0.0);
-        let a = match &self.factors {
-            Some(f) => lag(&qs, |j| f[j][m]),
-            None => qs,
-        };
-        (linear, drive, a)
+        a
     }
 
-    /// The mean lift [ρSv²] of a mode-1 drive signal: (A/2)·π·A_1·⟨lag(d)·w⟩
-    /// (linear in the drive).
-    pub(super) fn lift_of_drive(&self, drive: &Signal, w: &Weight) -> f64 {
-        let qs = drive.combine(self.modes[0].0, drive, 0.0);
-        let a = match &self.factors {
-            Some(f) => lag(&qs, |j| f[j][0]),
-            None => qs,
-        };
-        self.half_a * PI * w.mean_product(&a, &Signal::constant(1.0))
+    /// The mean lift [ρSv²] of the mode drives `drive`: (A/2)·π·⟨a_1·w⟩
+    /// (linear in the drives).
+    pub(super) fn lift_of_drives(&self, drive: &[Signal; LAGGED_MODES], w: &Weight) -> f64 {
+        let a = self.response(drive);
+        self.half_a * PI * w.mean_product(&a[0], &Signal::constant(1.0))
     }
 
-    /// The shapes of y⁰…y³ for mode 1.
-    pub(super) fn shapes_1(&self) -> [f64; 4] {
-        self.modes[0].3
+    /// c_n and the shapes of y⁰…y³ of mode m.
+    pub(super) fn mode_shapes(&self, m: usize) -> (f64, [f64; 4]) {
+        (self.modes[m].1, self.modes[m].3)
     }
 
     /// The mean lift alone [ρSv²] (mode 1): (A/2)·π·⟨a_1·w⟩.
@@ -158,8 +163,8 @@ impl Core {
         w: &Weight,
         extra: Option<&[Signal; 4]>,
     ) -> f64 {
-        let (_, _, a) = self.mode(0, u, extra);
-        self.half_a * PI * w.mean_product(&a, &Signal::constant(1.0))
+        let (_, drive) = self.drives(u, extra);
+        self.lift_of_drives(&drive, w)
     }
 
     /// Lift, power change and drag for the load signals `u`, the weight
@@ -178,13 +183,15 @@ impl Core {
                 drag += self.induced[r][c] * w.mean_product(&u[i], &u[j]);
             }
         }
-        let changed = self.factors.is_some() || extra.is_some();
+        let changed = self.lag.is_some() || extra.is_some();
         let one = Signal::constant(1.0);
         let (mut lift, mut power_change) = (0.0, 0.0);
+        let (linears, drives) = self.drives(u, extra);
+        let response = self.response(&drives);
         for m in 0..LAGGED_MODES {
             let n = 2 * m + 1;
             let (an, _, i1n, _) = self.modes[m];
-            let (linear, drive, a) = self.mode(m, u, extra);
+            let (linear, drive, a) = (linears[m], drives[m], response[m]);
             if m == 0 {
                 lift = self.half_a * PI * w.mean_product(&a, &one);
             }
@@ -386,12 +393,11 @@ mod tests {
     }
 
     #[test]
-    fn shed_wake_in_plunge_is_garrick() {
-        // Pure heave h' = Re[iq e^{iωt}] drives mode 1 alone (through α0),
-        // so a_1's harmonic is A_1·R_1 times its quasi-steady value, and
-        // exactly P = Re(R_1)·P_qs and T = |R_1|²·T_qs. As A → ∞, R_1 → C
-        // (tested in shed_wake): Garrick's (1936) plunging airfoil, P = F·P_qs,
-        // T = (F² + G²)·T_qs, η = (F² + G²)/F.
+    fn shed_wake_in_plunge() {
+        // Pure heave h' = Re[iq e^{iωt}] drives mode 1 alone (through α0), and
+        // only a_1 carries the heave's power: P = Re(K_11/A_1)·P_qs exactly.
+        // In strip theory (K_11 → A_1·C) that is Garrick's (1936) plunging
+        // airfoil, P = F·P_qs. The shed wake takes energy: η falls.
         let a = 8.0;
         let wing = Wing::new(a).unwrap();
         let omega = 0.25 * a;
@@ -402,14 +408,10 @@ mod tests {
         kin.heave_rate = Signal::first(0.0, 0.0, -0.01);
         let p = wingbeat::analyse(&wing, &kin);
         let s = analyse_corrected(&wing, &kin, only(false, true));
-        let r = shed_wake::mode_factor(a, 1, shed_wake::theodorsen(0.25));
-        assert!(close(s.mean.power, r.re * p.mean.power, 1e-12));
-        assert!(close(
-            s.mean.thrust,
-            (r.re * r.re + r.im * r.im) * p.mean.thrust,
-            1e-12
-        ));
-        // The shed wake takes energy: η falls below the quasi-steady one.
+        let k = shed_wake::lag_matrix(a, shed_wake::root_reduced_frequency(omega, a));
+        let a1 = series::a_n(a, 1);
+        assert!(close(s.mean.power, k[0][0].re / a1 * p.mean.power, 1e-12));
+        assert!(s.mean.power < p.mean.power);
         assert!(s.efficiency_classic.unwrap() < p.efficiency_classic.unwrap());
     }
 }

@@ -13,25 +13,28 @@
 //!
 //! Finite wing. Inside the lifting line, the section relation
 //! Γ = ½·a·c·(α − α_i) becomes Γ̂ = ½·a·c·C(k)·(α̂ − α̂_i) for the complex
-//! amplitude of each harmonic: the section lift slope a becomes a·C(k), one
-//! complex factor at one effective reduced frequency for the whole span.
-//! Seed eq. 4.11 then gives A_n(C) = a·C/(πA + n·a·C) = 2C/(A·E + 2nC),
-//! so the Fourier coefficient a_n of each harmonic is multiplied by
-//!
-//! R_n = A_n(C)/A_n(1) = (A·E + 2n)·C / (A·E + 2n·C)   (this module's eq. R).
-//!
-//! The trailing (spanwise) vortices stay quasi-steady; only the shed wake's
-//! lag enters, and more weakly the larger the induced part of the angle of
-//! attack: R_1 → C as A → ∞ (strip theory) and R_n → 1 as n → ∞. The same
+//! amplitude of each harmonic, with each section's own reduced frequency
+//! k(y) = ω·c(y)/2 = k0·sinθ (k0 = 4ω/(πA) on the root semichord; time in
+//! s/v, so ω is already reduced). The trailing (spanwise) vortices stay
+//! quasi-steady; only the shed wake's lag enters, and more weakly the
+//! larger the induced part of the angle of attack. In Fourier form the
+//! modes couple through the spanwise variation of C: [`lag_matrix`] solves
+//! the Galerkin system over the first LAGGED_MODES odd modes. The same
 //! construction is the low-frequency unsteady lifting line of Phlips, East
 //! & Pratt (1981) and James (1975) to first order in the shed wake's
 //! strength, with the section's C(k) in place of their A-dependent kernel.
 //!
-//! Effective reduced frequency: that of the mean chord c̄ = S/s = 2/A
-//! (units of s), k = ω·c̄/2 = ω/A (time in s/v, so ω is already reduced).
-//! Harmonic j of the wingbeat has k_j = j·k.
+//! With a uniform C the matrix is diagonal: the harmonic of a_n is
+//! multiplied by
 //!
-//! Limits: ω → 0 gives k → 0, C → 1 and R_n → 1: the paper's model.
+//! R_n = A_n(C)/A_n(1) = (A·E + 2n)·C / (A·E + 2n·C)   (this module's eq. R),
+//!
+//! with R_1 → C as A → ∞ (strip theory) and R_n → 1 as n → ∞
+//! ([`mode_factor`], kept as the tests' reference).
+//!
+//! Harmonic j of the wingbeat has j·k at every section.
+//!
+//! Limits: ω → 0 gives k → 0, C → 1 and K = diag(A_n): the paper's model.
 
 use std::f64::consts::PI;
 
@@ -41,8 +44,88 @@ use super::complex::Complex;
 /// quasi-steady. The change of mode n is ∝ (R_n − 1)·(its share of a load);
 /// with |R_n − 1| ≤ A·E·|C − 1|/(2n) and the shares of mode n in lift,
 /// power and induced drag falling as n⁻⁵ or faster, the modes left out
-/// change any load by less than 1e-5 of the first mode's change (n ≥ 7).
-pub const LAGGED_MODES: usize = 3;
+/// change any load by less than 1e-5 of the first mode's change (n ≥ 9).
+pub const LAGGED_MODES: usize = 4;
+
+/// Quadrature points on 0 < θ < π/2 of the spanwise lag matrix (the
+/// midpoint rule on a π-periodic integrand whose only kink, at θ = 0, is
+/// damped by the modes' sin nθ·sin mθ ∝ θ²; 16 points agree with 512 to
+/// 5e-6 in every entry, 2.5e-5 of the leading K_11 ≈ 0.2, tested).
+const SPAN_POINTS: usize = 16;
+
+/// The lag of the circulation's harmonic with the reduced frequency of
+/// each section, k(θ) = k0·sinθ (k0 = ωc0/2 = 4ω/(πA), the root
+/// semichord's): the lifting line with the section slope a·C(k(θ)) in
+/// Fourier form, Σ_n a_n [(πA/ã(θ)) + n] sin nθ = α sinθ, projected on
+/// sin mθ (Galerkin, over the first LAGGED_MODES odd modes), is
+/// Σ_n [(A·E/2)·G_mn + n δ_mn] a_n = d_m with
+/// G_mn = (2/π)∫₀^π sin nθ sin mθ / C(k0 sinθ) dθ (midpoint rule, 32
+/// points on each half; C is smooth there). Returns K = [(A·E/2)G + N]⁻¹,
+/// a_harmonic = K·d_harmonic. With C ≡ 1, K = diag(A_n): the paper's
+/// modes; with C uniform it is diag(A_n·R_n) (eq. R).
+pub fn lag_matrix(series_aspect: f64, k0: f64) -> [[Complex; LAGGED_MODES]; LAGGED_MODES] {
+    lag_matrix_with(series_aspect, k0, SPAN_POINTS)
+}
+
+fn lag_matrix_with(
+    series_aspect: f64,
+    k0: f64,
+    points: usize,
+) -> [[Complex; LAGGED_MODES]; LAGGED_MODES] {
+    let mut g = [[Complex::default(); LAGGED_MODES]; LAGGED_MODES];
+    let h = 0.5 * PI / points as f64;
+    for i in 0..points {
+        let theta = (i as f64 + 0.5) * h;
+        let inv = Complex::real(1.0) / theodorsen(k0 * theta.sin());
+        for (m, row) in g.iter_mut().enumerate() {
+            let sm = ((2 * m + 1) as f64 * theta).sin();
+            for (n, x) in row.iter_mut().enumerate() {
+                let sn = ((2 * n + 1) as f64 * theta).sin();
+                // (2/π)·2·∫₀^{π/2} (the odd modes' products are symmetric).
+                *x = *x + inv.scale(4.0 / PI * h * sm * sn);
+            }
+        }
+    }
+    let mut mat = [[Complex::default(); LAGGED_MODES]; LAGGED_MODES];
+    for m in 0..LAGGED_MODES {
+        for n in 0..LAGGED_MODES {
+            mat[m][n] = g[m][n].scale(0.5 * series_aspect);
+        }
+        mat[m][m] = mat[m][m] + Complex::real((2 * m + 1) as f64);
+    }
+    invert(mat)
+}
+
+/// The inverse of a complex matrix by Gauss–Jordan elimination with
+/// partial pivoting (the lag matrices are diagonally dominant).
+fn invert<const N: usize>(mut a: [[Complex; N]; N]) -> [[Complex; N]; N] {
+    let mut inv = [[Complex::default(); N]; N];
+    for (i, row) in inv.iter_mut().enumerate() {
+        row[i] = Complex::real(1.0);
+    }
+    for col in 0..N {
+        let p = (col..N)
+            .max_by(|&x, &y| a[x][col].abs().total_cmp(&a[y][col].abs()))
+            .unwrap_or(col);
+        a.swap(col, p);
+        inv.swap(col, p);
+        let d = a[col][col];
+        for j in 0..N {
+            a[col][j] = a[col][j] / d;
+            inv[col][j] = inv[col][j] / d;
+        }
+        for r in 0..N {
+            if r != col {
+                let f = a[r][col];
+                for j in 0..N {
+                    a[r][j] = a[r][j] - f * a[col][j];
+                    inv[r][j] = inv[r][j] - f * inv[col][j];
+                }
+            }
+        }
+    }
+    inv
+}
 
 /// Below this reduced frequency C(k) is taken as exactly 1 (its deviation
 /// is about (π/2)·k, under 1e-12 there) [-].
@@ -52,6 +135,12 @@ const K_QUASI_STEADY: f64 = 1e-12;
 /// 2/A [-], for dimensionless frequency ω [-] and aspect ratio A [-].
 pub fn reduced_frequency(omega: f64, aspect_ratio: f64) -> f64 {
     omega.abs() / aspect_ratio
+}
+
+/// The reduced frequency of the root semichord, k0 = ω·c0/2 = 4ω/(πA) [-]:
+/// section θ has k0·sinθ.
+pub fn root_reduced_frequency(omega: f64, aspect_ratio: f64) -> f64 {
+    4.0 * omega.abs() / (PI * aspect_ratio)
 }
 
 /// Bessel functions (J0, Y0, J1, Y1) of x > 0, by the polynomial
@@ -285,6 +374,44 @@ mod tests {
             let d = (theodorsen(k) - theodorsen_jones(k)).abs();
             assert!(d < 0.015, "k = {k}: {d}");
         }
+    }
+
+    #[test]
+    fn lag_matrix_quadrature_is_converged() {
+        for k0 in [0.05, 0.3, 1.0] {
+            let (a, b) = (lag_matrix(6.0, k0), lag_matrix_with(6.0, k0, 512));
+            for (ra, rb) in a.iter().zip(&b) {
+                for (x, y) in ra.iter().zip(rb) {
+                    assert!((*x - *y).abs() < 5e-6, "k0 = {k0}: {x:?} vs {y:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn lag_matrix_limits() {
+        // k0 → 0: C ≡ 1 and K = diag(A_n), the quasi-steady modes.
+        let k = lag_matrix(8.0, 0.0);
+        for (m, row) in k.iter().enumerate() {
+            for (n, x) in row.iter().enumerate() {
+                let want = if m == n {
+                    2.0 / (8.0 + 2.0 * (2 * m + 1) as f64)
+                } else {
+                    0.0
+                };
+                assert!(
+                    (x.re - want).abs() < 1e-14 && x.im.abs() < 1e-14,
+                    "{m} {n}: {x:?}"
+                );
+            }
+        }
+        // The lag is weaker than with the root's C everywhere (the outer
+        // sections have smaller chords): |1 − K_11/A_1| below |1 − R_1|.
+        let a1 = 2.0 / 10.0;
+        let k = lag_matrix(8.0, 0.3);
+        let r = mode_factor(8.0, 1, theodorsen(0.3));
+        let lag = (Complex::real(1.0) - k[0][0].scale(1.0 / a1)).abs();
+        assert!(lag < (Complex::real(1.0) - r).abs() && lag > 0.0, "{lag}");
     }
 
     #[test]

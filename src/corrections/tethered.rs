@@ -8,6 +8,7 @@
 
 use super::cycle::Core;
 use super::finite_amplitude::{product, Weight};
+use super::shed_wake::LAGGED_MODES;
 use super::Corrections;
 use crate::lifting_line::{var, Wing};
 use crate::wingbeat::Signal;
@@ -118,21 +119,31 @@ impl Tethered {
         let kin = self.beat(0.0, phi);
         let (g1, rate) = (kin.twist_gradient, kin.flap_rate);
         let alpha1 = kin.alpha1();
-        let c1 = crate::series::c_n(1);
-        let one = Signal::constant(1.0);
         let zero = Signal::default();
-        let mut d = [alpha1.combine(c1, &zero, 0.0), one, zero, zero];
-        if self.finite_amplitude {
-            let s = self.core.shapes_1();
+        let (q, r) = if self.finite_amplitude {
             let g11 = product(&g1, &g1);
-            let q = g11.combine(-0.5, &product(&g1, &rate), -1.0);
-            let r = product(&g11, &g1).combine(-1.0 / 6.0, &product(&g11, &rate), -0.5);
-            d[0] = d[0].combine(1.0, &r, s[3]);
-            d[1] = one.combine(1.0, &q, s[2]);
-            d[2] = alpha1.combine(-0.5 * s[1], &zero, 0.0);
-            d[3] = Signal::constant(-s[0] / 6.0);
-        }
-        d.map(|x| self.core.lift_of_drive(&x, w))
+            (
+                g11.combine(-0.5, &product(&g1, &rate), -1.0),
+                product(&g11, &g1).combine(-1.0 / 6.0, &product(&g11, &rate), -0.5),
+            )
+        } else {
+            (zero, zero)
+        };
+        let fa = if self.finite_amplitude { 1.0 } else { 0.0 };
+        // The mode drives per power p of a (a⁰, a¹, a², a³).
+        let drive = |p: usize, m: usize| {
+            let (cn, s) = self.core.mode_shapes(m);
+            let first = if m == 0 { 1.0 } else { 0.0 };
+            match p {
+                0 => alpha1.combine(cn, &r, fa * s[3]),
+                1 => Signal::constant(first).combine(1.0, &q, fa * s[2]),
+                2 => alpha1.combine(-0.5 * fa * s[1], &zero, 0.0),
+                _ => Signal::constant(-fa * s[0] / 6.0),
+            }
+        };
+        let d: [[Signal; LAGGED_MODES]; 4] =
+            [0, 1, 2, 3].map(|p| std::array::from_fn(|m| drive(p, m)));
+        d.map(|x| self.core.lift_of_drives(&x, w))
     }
 
     /// [`Tethered::root_angle`] with the weight of this Φ: Newton's method

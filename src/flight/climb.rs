@@ -1,6 +1,7 @@
 //! The climb rate: the largest sustained flight-path angle at one speed.
 
 use super::{Flight, Mode};
+use crate::corrections::tethered::Tethered;
 use crate::solve;
 use crate::wingbeat;
 
@@ -170,7 +171,8 @@ impl Flight {
     fn climb_general(&self, v: f64) -> Option<Climb> {
         let g0 = self.glide_angle(v).unwrap_or(-GAMMA_MAX);
         let lo = g0 + 1e-12 * (1.0 + g0.abs());
-        let excess = |g: f64| self.excess(v, g0, g);
+        let ev = self.corrected_tethered(v);
+        let excess = |g: f64| self.excess(v, g0, g, ev.as_ref());
         if excess(lo) > 0.0 {
             return None;
         }
@@ -178,7 +180,7 @@ impl Flight {
             return Some(self.limited_climb(v, GAMMA_MAX, Limit::Angle));
         }
         let g = solve::root(excess, lo, GAMMA_MAX, ANGLE_TOL)?;
-        Some(self.classify(v, g))
+        Some(self.classify(v, g, ev.as_ref()))
     }
 
     /// The climb in free flight, or with the corrected model: the root of
@@ -196,7 +198,8 @@ impl Flight {
         // tethered one.
         let g0 = start.glide.last.map_or(-GAMMA_MAX, |(_, x)| x.asin());
         let lo = g0 + 1e-12 * (1.0 + g0.abs());
-        let excess = |g: f64| self.excess(v, g0, g);
+        let ev = self.corrected_tethered(v);
+        let excess = |g: f64| self.excess(v, g0, g, ev.as_ref());
         let g_t = tethered.angle;
         // At the glide the wings do not flap, so free and tethered flight
         // agree there: the tethered climb exists, so the glide is feasible.
@@ -208,7 +211,7 @@ impl Flight {
             let (a, b) = ((g_t - width).max(lo), (g_t + width).min(GAMMA_MAX));
             if excess(a) <= 0.0 && excess(b) > 0.0 {
                 let g = solve::root(excess, a, b, ANGLE_TOL)?;
-                return Some(self.classify(v, g));
+                return Some(self.classify(v, g, ev.as_ref()));
             }
             width *= 8.0;
         }
@@ -218,10 +221,10 @@ impl Flight {
     /// Relative excesses over the power and stall limits at speed v and
     /// climb angle γ (positive past a limit): both grow with γ, and the
     /// binding one reaches zero first. None where there is no trim.
-    fn excesses(&self, v: f64, g: f64) -> Option<(f64, f64)> {
+    fn excesses(&self, v: f64, g: f64, ev: Option<&Tethered>) -> Option<(f64, f64)> {
         let pa = self.bird.power_available_w.max(1e-12);
         let cmax = self.bird.max_lift_coefficient;
-        self.trim(v, g).ok().map(|t| {
+        self.trim_using(v, g, ev).ok().map(|t| {
             (
                 (t.power_required - pa) / pa,
                 t.max_section_lift / cmax - 1.0,
@@ -232,15 +235,15 @@ impl Flight {
     /// The larger excess at γ; where there is no trim, feasible below the
     /// glide angle γ0 (no flapping is needed) and infeasible above it (no
     /// flap amplitude up to π will do).
-    fn excess(&self, v: f64, g0: f64, g: f64) -> f64 {
-        self.excesses(v, g)
+    fn excess(&self, v: f64, g0: f64, g: f64, ev: Option<&Tethered>) -> f64 {
+        self.excesses(v, g, ev)
             .map_or(if g < g0 { -1.0 } else { 1.0 }, |(p, s)| p.max(s))
     }
 
     /// The climb at the root γ of the excess, with the limit that binds
     /// there (a root at the jump to "no trim" is the flap-amplitude limit).
-    fn classify(&self, v: f64, g: f64) -> Climb {
-        let limited_by = match self.excesses(v, g) {
+    fn classify(&self, v: f64, g: f64, ev: Option<&Tethered>) -> Climb {
+        let limited_by = match self.excesses(v, g, ev) {
             Some((p, s)) if p.max(s) > -1e-6 => {
                 if p >= s {
                     Limit::Power
