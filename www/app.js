@@ -27,6 +27,8 @@ import { curvesCsv, curvesJson, saveBlob } from "./downloads.js";
 
 const $ = (sel) => document.querySelector(sel);
 const TWIST_COUNT = 19;
+/** Twist ratios of the study in the corrected model. */
+const TWIST_COUNT_CORRECTED = 7;
 // The twist study (4 ms tethered, 200 ms free) does not depend on the airspeed
 // of the wingbeat plots: it runs once the input has been quiet this long.
 const TWIST_QUIET_MS = { tethered: 120, free: 250 };
@@ -123,10 +125,12 @@ function peerToggles() {
   return { pennycuick2008: $("#show-pennycuick").checked, kleinHeerenbrink2015: $("#show-afpt").checked };
 }
 
-function twistRatios(k) {
+function twistRatios(k, model) {
   const lo = Math.min(0, k);
   const hi = Math.max(0.9, k);
-  return Array.from({ length: TWIST_COUNT }, (_, i) => Number((lo + ((hi - lo) * i) / (TWIST_COUNT - 1)).toFixed(6)));
+  // The corrected model's envelopes cost tens of times the paper's: fewer twist ratios keep the page responsive.
+  const count = model === "corrected" ? TWIST_COUNT_CORRECTED : TWIST_COUNT;
+  return Array.from({ length: count }, (_, i) => Number((lo + ((hi - lo) * i) / (count - 1)).toFixed(6)));
 }
 
 class InputError extends Error {
@@ -169,7 +173,7 @@ function compute(trigger) {
     Object.assign(cache, { perfKey, resolved, perf, grid, beatKey: null, otherKey: null });
   }
   const { resolved, perf, grid } = cache;
-  const result = { inputs, resolved, perf, grid, peers: null, showPeers: peerToggles(), k: v.k, ks: twistRatios(v.k), twist: null, twistMs: null };
+  const result = { inputs, resolved, perf, grid, peers: null, showPeers: peerToggles(), k: v.k, ks: twistRatios(v.k, state.model), twist: null, twistMs: null };
   // The other aerodynamic model's power curve on the same speeds, when asked for.
   result.showOther = $("#show-other-model").checked;
   if (result.showOther) result.other = otherModel(inputs, grid, perfKey);
