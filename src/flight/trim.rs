@@ -486,11 +486,18 @@ const ITERATIONS: usize = 40;
 
 /// Validity and limit warnings for one trimmed state.
 pub fn trim_warnings(flight: &Flight, t: &Trim) -> Warnings {
+    let mut w = Warnings::default();
+    add_trim_warnings(flight, t, &mut w);
+    w
+}
+
+/// [`trim_warnings`] appended to `w` (so that a loop over many speeds can
+/// reuse one buffer).
+pub fn add_trim_warnings(flight: &Flight, t: &Trim, w: &mut Warnings) {
     let (cmax, pa) = (
         flight.bird().max_lift_coefficient,
         flight.bird().power_available_w,
     );
-    let mut w = Warnings::default();
     w.aspect_ratio(flight.wing().aspect_ratio())
         .omega(t.omega)
         .small_angles(&[
@@ -512,7 +519,6 @@ pub fn trim_warnings(flight: &Flight, t: &Trim) -> Warnings {
         let st = flight.stability(t);
         w.when(st.unstable(), Warning::Unstable(st.growth_per_beat));
     }
-    w
 }
 
 #[cfg(test)]
