@@ -1,6 +1,7 @@
 //! The climb rate: the largest sustained flight-path angle at one speed.
 
 use super::{Flight, Mode};
+use crate::corrections::tethered::Tethered;
 use crate::solve;
 use crate::wingbeat;
 
@@ -44,8 +45,9 @@ impl Flight {
     /// [`Flight::climb`] started from `start`, which it updates.
     pub(super) fn climb_from(&self, v: f64, start: &mut ClimbStart) -> Option<Climb> {
         match self.mode {
-            Mode::Tethered => self.climb_tethered(v, start),
-            Mode::Free => self.climb_free(v, start),
+            Mode::Tethered if self.tethered_closed_form() => self.climb_tethered(v, start),
+            // Free flight, and the corrected model in either mode.
+            _ => self.climb_free(v, start),
         }
     }
 
@@ -178,7 +180,8 @@ impl Flight {
     fn climb_general(&self, v: f64) -> Option<Climb> {
         let g0 = self.glide_angle(v).unwrap_or(-GAMMA_MAX);
         let lo = g0 + 1e-12 * (1.0 + g0.abs());
-        let excess = |g: f64| self.excess(v, g0, g);
+        let ev = self.corrected_tethered(v);
+        let excess = |g: f64| self.excess(v, g0, g, ev.as_ref());
         if excess(lo) > 0.0 {
             return None;
         }
@@ -186,11 +189,13 @@ impl Flight {
             return Some(self.limited_climb(v, GAMMA_MAX, Limit::Angle));
         }
         let g = solve::root(excess, lo, GAMMA_MAX, ANGLE_TOL)?;
-        Some(self.classify(v, g))
+        Some(self.classify(v, g, ev.as_ref()))
     }
 
-    /// The climb in free flight: the root of the same excess as
-    /// [`Self::climb_general`], bracketed about the tethered climb angle and
+    /// The climb in free flight, or with the corrected model: the root of
+    /// the same excess as [`Self::climb_general`], bracketed about the
+    /// climb angle of the quasi-steady tethered closed form on the same wing
+    /// and
     /// widened eightfold until the excess changes sign (the body's motion
     /// changes power and lift by well under a percent, so the two angles
     /// are close); the whole bracket where that fails.
@@ -202,11 +207,12 @@ impl Flight {
         // tethered one.
         let g0 = start.glide.last.map_or(-GAMMA_MAX, |(_, x)| x.asin());
         let lo = g0 + 1e-12 * (1.0 + g0.abs());
+        let ev = self.corrected_tethered(v);
         // The excesses of the last trims, so that the root's limit is read
         // off without trimming there again.
         let seen = std::cell::Cell::new([(f64::NAN, None); 2]);
         let excesses = |g: f64| {
-            let e = self.excesses(v, g);
+            let e = self.excesses(v, g, ev.as_ref());
             let [last, _] = seen.get();
             seen.set([(g, e), last]);
             e
@@ -236,7 +242,7 @@ impl Flight {
                 return Some(self.classify_from(
                     v,
                     g,
-                    known.unwrap_or_else(|| self.excesses(v, g)),
+                    known.unwrap_or_else(|| self.excesses(v, g, ev.as_ref())),
                 ));
             }
             width *= 8.0;
@@ -247,10 +253,10 @@ impl Flight {
     /// Relative excesses over the power and stall limits at speed v and
     /// climb angle γ (positive past a limit): both grow with γ, and the
     /// binding one reaches zero first. None where there is no trim.
-    fn excesses(&self, v: f64, g: f64) -> Option<(f64, f64)> {
+    fn excesses(&self, v: f64, g: f64, ev: Option<&Tethered>) -> Option<(f64, f64)> {
         let pa = self.bird.power_available_w.max(1e-12);
         let cmax = self.bird.max_lift_coefficient;
-        self.trim(v, g).ok().map(|t| {
+        self.trim_using(v, g, ev).ok().map(|t| {
             (
                 (t.power_required - pa) / pa,
                 t.max_section_lift / cmax - 1.0,
@@ -259,14 +265,14 @@ impl Flight {
     }
 
     /// The larger excess at γ ([`excess_of`]).
-    fn excess(&self, v: f64, g0: f64, g: f64) -> f64 {
-        excess_of(self.excesses(v, g), g0, g)
+    fn excess(&self, v: f64, g0: f64, g: f64, ev: Option<&Tethered>) -> f64 {
+        excess_of(self.excesses(v, g, ev), g0, g)
     }
 
     /// The climb at the root γ of the excess, with the limit that binds
     /// there.
-    fn classify(&self, v: f64, g: f64) -> Climb {
-        self.classify_from(v, g, self.excesses(v, g))
+    fn classify(&self, v: f64, g: f64, ev: Option<&Tethered>) -> Climb {
+        self.classify_from(v, g, self.excesses(v, g, ev))
     }
 
     /// The climb at the root γ given the excesses there (a root at the jump

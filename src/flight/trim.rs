@@ -2,6 +2,7 @@
 
 use super::free::{self, FreeCycle};
 use super::{Flight, Mode};
+use crate::corrections;
 use crate::free_flight;
 use crate::lifting_line::{var, SectionLift, Wing};
 use crate::validity::{Warning, Warnings};
@@ -17,6 +18,10 @@ pub enum NoTrim {
     SteeperThanGlide,
     /// The flap amplitude needed [rad] is beyond π.
     Amplitude(f64),
+    /// The corrected model needs a mean root angle [rad] beyond ±π/2, where
+    /// its third-order angle terms mean nothing (the paper's model has no
+    /// such limit).
+    RootAngle(f64),
 }
 
 impl NoTrim {
@@ -31,6 +36,10 @@ impl NoTrim {
             NoTrim::SteeperThanGlide => format!(
                 "{at}: the descent is steeper than the glide, so the wings need no flapping; use a \
                  larger (less negative) climbAngle"
+            ),
+            NoTrim::RootAngle(a) => format!(
+                "{at}: the corrected model needs a mean root angle of {a:.3} rad, beyond ±π/2; fly \
+                 faster or lighter (speed, bird.massKg), or use model \"paper\""
             ),
             NoTrim::Amplitude(phi) => format!(
                 "{at}: the thrust needed takes a flap amplitude of {phi:.3} rad, beyond π; fly \
@@ -120,8 +129,34 @@ impl Flight {
 
     /// Trim at speed v [m/s] and climb angle γ [rad], or why there is none.
     pub fn trim(&self, v: f64, gamma: f64) -> Result<Trim, NoTrim> {
+        self.trim_using(v, gamma, None)
+    }
+
+    /// The corrected model's tethered closed form at speed v, to share
+    /// between trims at one speed; None where the trim does not use it.
+    pub(super) fn corrected_tethered(&self, v: f64) -> Option<corrections::tethered::Tethered> {
+        (self.mode == Mode::Tethered && !self.model.is_quadratic()).then(|| {
+            corrections::tethered::Tethered::new(
+                &self.wing,
+                self.model.corrections(),
+                self.omega(v),
+                self.stroke.twist_ratio,
+                self.stroke.mean_twist_gradient,
+                self.stroke.mean_flap_angle,
+            )
+        })
+    }
+
+    /// [`Flight::trim`] with the corrected tethered closed form of this
+    /// speed, if already built.
+    pub(super) fn trim_using(
+        &self,
+        v: f64,
+        gamma: f64,
+        ev: Option<&corrections::tethered::Tethered>,
+    ) -> Result<Trim, NoTrim> {
         let (lift, thrust) = self.requirements(v, gamma);
-        let alpha0 = self.mean_alpha0(lift);
+        let mut alpha0 = self.mean_alpha0(lift);
         let omega = self.omega(v);
         let t_glide = self.glide_thrust(alpha0);
         let rho_sv3 = self.density * self.one_wing * v.powi(3);
@@ -135,7 +170,7 @@ impl Flight {
             max_alpha: MaxAlpha,
         }
         let c = match self.mode {
-            Mode::Tethered => {
+            Mode::Tethered if self.tethered_closed_form() => {
                 // ⟨T⟩ = T_glide + c_T·(Φω)², exactly (no cross terms between
                 // the mean and the first harmonic).
                 if self.tethered.thrust.is_nan() || self.tethered.thrust <= 0.0 {
@@ -166,6 +201,45 @@ impl Flight {
                         alpha0: alpha0.abs(),
                         alpha1: a1_mean.abs() + a1_amp,
                     },
+                }
+            }
+            Mode::Tethered => {
+                let built;
+                let ev = match ev {
+                    Some(e) => e,
+                    None => {
+                        built = self.corrected_tethered(v).ok_or(NoTrim::NoThrust)?;
+                        &built
+                    }
+                };
+                let (a0, phi, m) = self.trim_tethered_corrected(ev, omega, alpha0, lift, thrust)?;
+                alpha0 = a0;
+                let a1_mean = self.stroke.mean_twist_gradient;
+                let a1_amp = (1.0 - self.stroke.twist_ratio).abs() * phi * omega;
+                let flapping = m.power > 0.0;
+                Cycle {
+                    phi,
+                    power: m.power,
+                    max_section_lift: self.tethered.section_lift.largest(a0, a1_mean, a1_amp),
+                    efficiency: flapping.then(|| (m.thrust - m.glide_thrust) / m.power),
+                    efficiency_classic: flapping.then(|| m.thrust / m.power),
+                    max_alpha: MaxAlpha {
+                        alpha0: a0.abs(),
+                        alpha1: a1_mean.abs() + a1_amp,
+                    },
+                }
+            }
+            Mode::Free if !self.model.is_quadratic() => {
+                // The corrected model: trims by its cycle analyses.
+                let (a0, phi, c) = self.trim_general(omega, alpha0, lift, thrust)?;
+                alpha0 = checked_root_angle(a0)?;
+                Cycle {
+                    phi,
+                    power: c.mean.power,
+                    max_section_lift: c.max_section_lift,
+                    efficiency: c.efficiency,
+                    efficiency_classic: c.efficiency_classic,
+                    max_alpha: c.max_alpha,
                 }
             }
             Mode::Free => {
@@ -219,6 +293,196 @@ impl Flight {
         })
     }
 }
+
+impl Flight {
+    /// Trim by cycle analyses: free flight, or a model whose means are not
+    /// the paper's quadratic forms (the corrected model). Returns ᾱ_g0, Φ
+    /// and the trimmed cycle.
+    ///
+    /// ⟨T⟩ is fitted as a quadratic in Φ from three cycles (exact for the
+    /// paper's model, where it is quadratic). For the corrected model the
+    /// mean lift also depends on Φ (the flap tilts it, by about Φ²/4) and
+    /// ⟨T⟩ is quadratic only to leading order: ᾱ_g0 is then solved exactly
+    /// at each Φ (the lift is linear in it) and Φ by the secant method from
+    /// the fit's root.
+    fn trim_general(
+        &self,
+        omega: f64,
+        alpha0: f64,
+        lift: f64,
+        thrust: f64,
+    ) -> Result<(f64, f64, wingbeat::Cycle), NoTrim> {
+        let t0 = self.cycle(omega, alpha0, 0.0).mean.thrust;
+        let tp = self.cycle(omega, alpha0, 1.0).mean.thrust;
+        let tm = self.cycle(omega, alpha0, -1.0).mean.thrust;
+        let (c2, c1, c0) = (0.5 * (tp + tm) - t0, 0.5 * (tp - tm), t0 - thrust);
+        let disc = c1 * c1 - 4.0 * c2 * c0;
+        if c2.is_nan() || c2 <= 0.0 {
+            return Err(NoTrim::NoThrust);
+        }
+        // No real root: less thrust is needed than any amplitude gives (a
+        // descent steeper than the glide).
+        if disc.is_nan() || disc < 0.0 {
+            return Err(NoTrim::SteeperThanGlide);
+        }
+        let phi = (-c1 + disc.sqrt()) / (2.0 * c2);
+        if phi.is_nan() || phi < 0.0 {
+            return Err(NoTrim::SteeperThanGlide);
+        }
+        if phi > wingbeat::FLAP_AMPLITUDE_MAX {
+            return Err(NoTrim::Amplitude(phi));
+        }
+        if self.model.is_quadratic() {
+            return Ok((alpha0, phi, self.cycle(omega, alpha0, phi)));
+        }
+        // At fixed Φ the mean lift is exactly linear in ᾱ_g0 (α0 enters the
+        // load vector linearly and the weight cos ϕ does not depend on it):
+        // two cycles give the ᾱ_g0 of the required lift, a third its thrust.
+        let at = |phi: f64| -> (f64, wingbeat::Cycle) {
+            let l0 = self.cycle(omega, alpha0, phi).mean.lift;
+            let l1 = self.cycle(omega, alpha0 + 1.0, phi).mean.lift;
+            let a0 = alpha0 + (lift - l0) / (l1 - l0);
+            (a0, self.cycle(omega, a0, phi))
+        };
+        // Secant on Φ from the quadratic fit's root (the thrust residual is
+        // smooth and monotonic there); converged when the step is below
+        // 1e-12·Φ.
+        let (mut p0, mut p1) = (phi, phi * (1.0 + 1e-3) + 1e-9);
+        let (a, c) = at(p0);
+        let mut f0 = c.mean.thrust - thrust;
+        let mut best = (a, p0, c);
+        for _ in 0..ITERATIONS {
+            let (a, c) = at(p1);
+            let f1 = c.mean.thrust - thrust;
+            best = (a, p1, c);
+            let step = if f1 == f0 {
+                0.0
+            } else {
+                -f1 * (p1 - p0) / (f1 - f0)
+            };
+            if step.is_nan() {
+                return Err(NoTrim::NoThrust);
+            }
+            (p0, f0) = (p1, f1);
+            p1 += step;
+            if p1 < 0.0 {
+                return Err(NoTrim::SteeperThanGlide);
+            }
+            if p1 > wingbeat::FLAP_AMPLITUDE_MAX {
+                return Err(NoTrim::Amplitude(p1));
+            }
+            if step.abs() <= 1e-12 * p1.max(1e-3) {
+                break;
+            }
+        }
+        Ok(best)
+    }
+}
+
+impl Flight {
+    /// Tethered trim of the corrected model by its closed-form means
+    /// (`corrections::tethered`): ᾱ_g0 exactly from the lift at each Φ, Φ
+    /// by the secant method from the quasi-steady closed form's amplitude
+    /// (the same wing without the amplitude and frequency corrections).
+    fn trim_tethered_corrected(
+        &self,
+        ev: &corrections::tethered::Tethered,
+        omega: f64,
+        alpha0: f64,
+        lift: f64,
+        thrust: f64,
+    ) -> Result<(f64, f64, corrections::tethered::Means), NoTrim> {
+        if self.tethered.thrust.is_nan() || self.tethered.thrust <= 0.0 {
+            return Err(NoTrim::NoThrust);
+        }
+        let rate2 = (thrust - self.glide_thrust(alpha0)) / self.tethered.thrust;
+        if rate2.is_nan() || rate2 < 0.0 {
+            return Err(NoTrim::SteeperThanGlide);
+        }
+        // The quasi-steady amplitude: the corrections raise it (the lag
+        // costs thrust), so beyond π there is no trim either.
+        let p0 = rate2.sqrt() / omega;
+        if p0.is_nan() || p0 > wingbeat::FLAP_AMPLITUDE_MAX {
+            return Err(NoTrim::Amplitude(p0));
+        }
+        let guess = std::cell::Cell::new(alpha0);
+        let at = |phi: f64| {
+            let w = ev.weight(phi);
+            let a = ev.root_angle_with(lift, phi, guess.get(), &w);
+            guess.set(a);
+            let m = ev.means_with(a, phi, &w);
+            (a, m, m.thrust - thrust)
+        };
+        // The secant from the quasi-steady estimate (a few steps where the
+        // corrections are small); if it leaves [0, π] or stalls, a bracket
+        // and the Illinois method.
+        let (mut x0, mut x1) = (p0, p0 * (1.0 + 1e-3) + 1e-9);
+        let (_, _, mut f0) = at(x0);
+        for _ in 0..SECANT_STEPS {
+            let (a, m, f1) = at(x1);
+            let step = if f1 == f0 {
+                0.0
+            } else {
+                -f1 * (x1 - x0) / (f1 - f0)
+            };
+            if !step.is_finite() {
+                break;
+            }
+            if step.abs() <= 1e-13 * x1.max(1e-3) {
+                checked_root_angle(a)?;
+                return Ok((a, x1, m));
+            }
+            (x0, f0) = (x1, f1);
+            x1 += step;
+            if !(0.0..=wingbeat::FLAP_AMPLITUDE_MAX).contains(&x1) {
+                break;
+            }
+        }
+        guess.set(alpha0);
+        // Bracket the amplitude: no flapping gives too little thrust (else
+        // the descent is steeper than the glide); grow from the quasi-
+        // steady estimate until the thrust suffices.
+        if at(0.0).2 >= 0.0 {
+            return Err(NoTrim::SteeperThanGlide);
+        }
+        let (mut lo, mut hi) = (0.0, p0.max(1e-6));
+        loop {
+            let f = at(hi).2;
+            if f.is_nan() {
+                return Err(NoTrim::NoThrust);
+            }
+            if f >= 0.0 {
+                break;
+            }
+            if hi >= wingbeat::FLAP_AMPLITUDE_MAX {
+                return Err(NoTrim::Amplitude(hi));
+            }
+            lo = hi;
+            hi = (1.5 * hi).min(wingbeat::FLAP_AMPLITUDE_MAX);
+        }
+        let phi = crate::solve::root(|phi| at(phi).2, lo, hi, 1e-13).ok_or(NoTrim::NoThrust)?;
+        let (a, m, _) = at(phi);
+        checked_root_angle(a)?;
+        Ok((a, phi, m))
+    }
+}
+
+/// The corrected trim's root angle, if within ±π/2 (the accepted range of
+/// a root twist, `lifting_line::ANGLE_MAX`).
+fn checked_root_angle(a: f64) -> Result<f64, NoTrim> {
+    if a.abs() <= crate::lifting_line::ANGLE_MAX {
+        Ok(a)
+    } else {
+        Err(NoTrim::RootAngle(a))
+    }
+}
+
+/// Secant steps of the corrected tethered trim before it falls back to a
+/// bracket.
+const SECANT_STEPS: usize = 12;
+
+/// Largest number of secant steps of [`Flight::trim_general`].
+const ITERATIONS: usize = 40;
 
 /// Validity and limit warnings for one trimmed state.
 pub fn trim_warnings(flight: &Flight, t: &Trim) -> Warnings {

@@ -249,7 +249,7 @@ impl VlmRun {
             .into_js());
         }
         let config = config(wing.aspect_ratio(), beat.omega, &opts)?;
-        let cycle = wingbeat::analyse(&wing, &kin);
+        let cycle = crate::corrections::analyse(&wing, &kin, i.model());
         let run = vlm::Run::new(&config, Box::new(move |t: f64| (kin.state_at(t), 0.0)))
             .map_err(vlm_err)?;
         Ok(VlmRun {

@@ -1,0 +1,417 @@
+//! The cycle analysis of the corrected model.
+//!
+//! Notation of MODEL.md (right wing, y from 0 to 1, θ from π/2 to π):
+//! Γ = 4Σ a_n sin nθ over odd n, with a_n = A_n·d_n for the quasi-steady
+//! wing, where d_n = δ_n1·α0 + c_n·α1 is the "drive" of mode n and
+//! A_n = 2/(A·E + 2n) (E = 1 without the finite-chord correction). Then
+//! - ∫Γ dy = π a_1, ∫Γ y dy = −4 Σ a_n I_1n;
+//! - the section's effective angle is α_e = 2Γ/(a·c) = (A·E/2) Σ a_n
+//!   sin nθ/sinθ, and ∫Γ α_e dy = (πA·E/2) Σ a_n² (the modes are orthogonal
+//!   over the half span);
+//! - the downwash angle is δ = α0 + α1·y − α_e (the trailing wake's α_i,
+//!   plus with the lag the shed wake's share), so
+//!   ∫Γ δ dy = π Σ (a_n d_n − (A·E/2) a_n²), which is π Σ n a_n² (MODEL.md's
+//!   ∫Γα_i dy) when a_n = A_n d_n.
+//!
+//! Loads (units A/2 in front, as in `lifting_line::build_forms`):
+//! - lift L = (A/2)·π·⟨a_1·cos ϕ⟩ (finite_amplitude eq. for the tilt);
+//! - power P = (A/2)·⟨ϕ'·∫Γy dy − h'·∫Γ dy⟩ (exact in ϕ);
+//! - drag D = (A/2)·⟨cos ϕ·∫Γδ dy⟩, the induced drag with the shed wake's
+//!   energy, and thrust T = P − D (the energy identity, kept).
+//!
+//! With the shed wake the harmonic part of (a_1, a_3, …, a_{2M−1}),
+//! M = LAGGED_MODES, is K·(d_1, …) with the lag matrix K of
+//! `shed_wake::lag_matrix` (each section lagged at its own reduced
+//! frequency); higher modes, side force, moments and the largest section
+//! lift stay quasi-steady (on the corrected wing).
+//! The glide thrust is −cos ϕ̄·D_i(ᾱ0, ᾱ1): the same wing at the mean
+//! angles and mean flap angle, not flapping.
+
+use std::f64::consts::PI;
+
+use super::finite_amplitude::{self, Weight};
+use super::shed_wake::{self, LAGGED_MODES};
+use super::{Complex, Corrections};
+use crate::lifting_line::{var, Wing};
+use crate::series;
+use crate::wingbeat::{self, Cycle, Kinematics, Signal, HARMONICS};
+
+/// Power below which efficiency is reported as undefined [ρSv³] (as in
+/// `wingbeat`).
+const POWER_FLOOR: f64 = 1e-300;
+
+/// The wing's constants and the lag at one frequency: what the corrected
+/// means need besides the signals.
+#[derive(Debug, Clone)]
+pub(super) struct Core {
+    half_a: f64,
+    ae: f64,
+    /// The lag matrices K of harmonics 1 and 2 (`shed_wake::lag_matrix`).
+    lag: Option<[[[Complex; LAGGED_MODES]; LAGGED_MODES]; HARMONICS]>,
+    /// Induced-drag form entries over (α0, α1) [ρSv²].
+    induced: [[f64; 2]; 2],
+    /// Per lagged mode: A_n, c_n, I_1n and the shapes of y⁰…y³.
+    modes: [(f64, f64, f64, [f64; 4]); LAGGED_MODES],
+    finite_amplitude: bool,
+}
+
+/// The corrected parts of the cycle means.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Parts {
+    /// Mean lift [ρSv²].
+    pub(super) lift: f64,
+    /// Change of the mean power from the quasi-steady linear value [ρSv³].
+    pub(super) power_change: f64,
+    /// Mean drag D = P − T, the induced drag with the shed wake's energy [ρSv²].
+    pub(super) drag: f64,
+}
+
+impl Core {
+    /// For the wing `wing` at frequency ω [-] with corrections `c`.
+    pub(super) fn new(wing: &Wing, omega: f64, c: Corrections) -> Core {
+        use var::*;
+        let ae = wing.series_aspect();
+        let k0 = shed_wake::root_reduced_frequency(omega, wing.aspect_ratio());
+        let lag = c
+            .shed_wake
+            .then(|| [1.0, 2.0].map(|j| shed_wake::lag_matrix(ae, j * k0)));
+        let d = &wing.forms().induced_drag.0;
+        let mut modes = [(0.0, 0.0, 0.0, [0.0; 4]); LAGGED_MODES];
+        for (m, mode) in modes.iter_mut().enumerate() {
+            let n = 2 * m as u32 + 1;
+            *mode = (
+                series::a_n(ae, n),
+                series::c_n(n),
+                series::i_1n(n),
+                [0, 1, 2, 3].map(|k| finite_amplitude::shape(k, n)),
+            );
+        }
+        Core {
+            half_a: 0.5 * wing.aspect_ratio(),
+            ae,
+            lag,
+            induced: [
+                [d[ALPHA0][ALPHA0], d[ALPHA0][ALPHA1]],
+                [d[ALPHA1][ALPHA0], d[ALPHA1][ALPHA1]],
+            ],
+            modes,
+            finite_amplitude: c.finite_amplitude,
+        }
+    }
+
+    /// The drives of the modes: δ_n1·α0 + c_n·α1 (linear) and with the
+    /// third-order terms of the exact normal wash (`extra`, the
+    /// coefficients of y⁰…y³).
+    fn drives(
+        &self,
+        u: &[Signal; var::LEN],
+        extra: Option<&[Signal; 4]>,
+    ) -> ([Signal; LAGGED_MODES], [Signal; LAGGED_MODES]) {
+        let linear: [Signal; LAGGED_MODES] = std::array::from_fn(|m| {
+            let delta_n1 = if m == 0 { 1.0 } else { 0.0 };
+            u[var::ALPHA0].combine(delta_n1, &u[var::ALPHA1], self.modes[m].1)
+        });
+        let drive = std::array::from_fn(|m| {
+            let mut d = linear[m];
+            if let Some(e) = extra {
+                for (k, term) in e.iter().enumerate() {
+                    d = d.combine(1.0, term, self.modes[m].3[k]);
+                }
+            }
+            d
+        });
+        (linear, drive)
+    }
+
+    /// The Fourier coefficients a_n of the drives: A_n·d_n for the mean (and
+    /// for the harmonics without the shed wake), K·d for each harmonic with
+    /// it (x(t) = Re[(c − i s)e^{ijωt}] for harmonic j).
+    fn response(&self, drive: &[Signal; LAGGED_MODES]) -> [Signal; LAGGED_MODES] {
+        let mut a: [Signal; LAGGED_MODES] =
+            std::array::from_fn(|m| drive[m].combine(self.modes[m].0, &drive[m], 0.0));
+        if let Some(k) = &self.lag {
+            for (j, kj) in k.iter().enumerate() {
+                for (m, am) in a.iter_mut().enumerate() {
+                    let mut z = Complex::default();
+                    for (n, d) in drive.iter().enumerate() {
+                        z = z + kj[m][n] * Complex::new(d.cos[j], -d.sin[j]);
+                    }
+                    am.cos[j] = z.re;
+                    am.sin[j] = -z.im;
+                }
+            }
+        }
+        a
+    }
+
+    /// The mean lift [ρSv²] of the mode drives `drive`: (A/2)·π·⟨a_1·w⟩
+    /// (linear in the drives).
+    pub(super) fn lift_of_drives(&self, drive: &[Signal; LAGGED_MODES], w: &Weight) -> f64 {
+        let a = self.response(drive);
+        self.half_a * PI * w.mean_product(&a[0], &Signal::constant(1.0))
+    }
+
+    /// c_n and the shapes of y⁰…y³ of mode m.
+    pub(super) fn mode_shapes(&self, m: usize) -> (f64, [f64; 4]) {
+        (self.modes[m].1, self.modes[m].3)
+    }
+
+    /// The mean lift alone [ρSv²] (mode 1): (A/2)·π·⟨a_1·w⟩.
+    pub(super) fn lift(
+        &self,
+        u: &[Signal; var::LEN],
+        w: &Weight,
+        extra: Option<&[Signal; 4]>,
+    ) -> f64 {
+        let (_, drive) = self.drives(u, extra);
+        self.lift_of_drives(&drive, w)
+    }
+
+    /// Lift, power change and drag for the load signals `u`, the weight
+    /// cos ϕ (`w`, or 1) and the third-order angle terms (`extra`).
+    pub(super) fn parts(
+        &self,
+        u: &[Signal; var::LEN],
+        w: &Weight,
+        extra: Option<&[Signal; 4]>,
+    ) -> Parts {
+        use var::*;
+        let (i0, i1) = (ALPHA0, ALPHA1);
+        let mut drag = 0.0;
+        for (r, i) in [i0, i1].into_iter().enumerate() {
+            for (c, j) in [i0, i1].into_iter().enumerate() {
+                drag += self.induced[r][c] * w.mean_product(&u[i], &u[j]);
+            }
+        }
+        let changed = self.lag.is_some() || extra.is_some();
+        let one = Signal::constant(1.0);
+        let (mut lift, mut power_change) = (0.0, 0.0);
+        let (linears, drives) = self.drives(u, extra);
+        let response = self.response(&drives);
+        for m in 0..LAGGED_MODES {
+            let n = 2 * m + 1;
+            let (an, _, i1n, _) = self.modes[m];
+            let (linear, drive, a) = (linears[m], drives[m], response[m]);
+            if m == 0 {
+                lift = self.half_a * PI * w.mean_product(&a, &one);
+            }
+            if changed {
+                let qs_linear = linear.combine(an, &linear, 0.0);
+                let change = a.combine(1.0, &qs_linear, -1.0);
+                let delta_n1 = if m == 0 { 1.0 } else { 0.0 };
+                power_change += self.half_a
+                    * (-4.0 * i1n * u[FLAP_RATE].mean_product(&change)
+                        - delta_n1 * PI * u[HEAVE_RATE].mean_product(&change));
+                drag += self.half_a
+                    * PI
+                    * (w.mean_product(&a, &drive)
+                        - 0.5 * self.ae * w.mean_product(&a, &a)
+                        - n as f64 * w.mean_product(&qs_linear, &qs_linear));
+            }
+        }
+        Parts {
+            lift,
+            power_change,
+            drag,
+        }
+    }
+
+    /// The weight cos ϕ(t) of the flap signal, or 1 without the finite-
+    /// amplitude correction.
+    pub(super) fn weight(&self, flap: &Signal) -> Weight {
+        if self.finite_amplitude {
+            Weight::cos_of(flap)
+        } else {
+            Weight::ONE
+        }
+    }
+
+    /// The third-order angle terms of `kin`, or None without the finite-
+    /// amplitude correction.
+    pub(super) fn extra(&self, kin: &Kinematics) -> Option<[Signal; 4]> {
+        self.finite_amplitude
+            .then(|| finite_amplitude::exact_angle_terms(kin))
+    }
+}
+
+/// Analyse one cycle with the corrections `c`, on `wing` (which carries
+/// the finite-chord correction when it was built with it).
+pub fn analyse_corrected(wing: &Wing, kin: &Kinematics, c: Corrections) -> Cycle {
+    let mut cycle = wingbeat::analyse(wing, kin);
+    let u = kin.load_signals();
+    let core = Core::new(wing, kin.omega, c);
+    let w = core.weight(&kin.flap_angle);
+    let extra = core.extra(kin);
+    let p = core.parts(&u, &w, extra.as_ref());
+    let mean = &mut cycle.mean;
+    mean.lift = p.lift;
+    mean.power += p.power_change;
+    mean.induced_drag = p.drag;
+    mean.thrust = mean.power - p.drag;
+    if c.finite_amplitude {
+        cycle.glide_thrust *= kin.flap_angle.mean.cos();
+    }
+    let flapping = mean.power > POWER_FLOOR;
+    cycle.efficiency = flapping.then(|| (mean.thrust - cycle.glide_thrust) / mean.power);
+    cycle.efficiency_classic = flapping.then(|| mean.thrust / mean.power);
+    cycle
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::corrections::{self, Model};
+    use crate::wingbeat::Wingbeat;
+
+    fn beat(omega: f64, phi: f64) -> Kinematics {
+        Wingbeat {
+            omega,
+            flap_amplitude: phi,
+            twist_ratio: 0.4,
+            mean_root_twist: 0.06,
+            mean_twist_gradient: -0.02,
+            mean_flap_angle: 0.1,
+            sweep_amplitude: 0.05,
+            sweep_phase: 0.7,
+            ..Default::default()
+        }
+        .kinematics()
+    }
+
+    fn only(finite_amplitude: bool, shed_wake: bool) -> Corrections {
+        Corrections {
+            finite_chord: false,
+            finite_amplitude,
+            shed_wake,
+        }
+    }
+
+    fn close(a: f64, b: f64, tol: f64) -> bool {
+        (a - b).abs() <= tol * b.abs().max(1e-300)
+    }
+
+    #[test]
+    fn no_correction_is_the_paper() {
+        let wing = Wing::new(8.0).unwrap();
+        let kin = beat(0.8, 0.3);
+        let paper = wingbeat::analyse(&wing, &kin);
+        // Through the dispatcher: bit for bit.
+        assert_eq!(corrections::analyse(&wing, &kin, Model::Paper), paper);
+        // Through the corrected path with nothing on: the same loads to
+        // rounding (the lift and drag are summed in another order).
+        let c = analyse_corrected(&wing, &kin, only(false, false));
+        for (x, y) in [
+            (c.mean.lift, paper.mean.lift),
+            (c.mean.thrust, paper.mean.thrust),
+            (c.mean.power, paper.mean.power),
+            (c.mean.induced_drag, paper.mean.induced_drag),
+        ] {
+            assert!(close(x, y, 1e-12), "{x} vs {y}");
+        }
+    }
+
+    #[test]
+    fn shed_wake_vanishes_as_omega_goes_to_zero() {
+        // The lag's change is of order k = ω/A (1 − F ≈ (π/2)k, times the
+        // share of the shed wake): relative change of the flapping power
+        // below 2ω/A, and → 0.
+        let wing = Wing::new(8.0).unwrap();
+        for omega in [1e-2, 1e-4, 1e-6] {
+            let kin = beat(omega, 0.3);
+            let p = wingbeat::analyse(&wing, &kin);
+            let s = analyse_corrected(&wing, &kin, only(false, true));
+            let flap_power = p.mean.power - 0.0;
+            let rel = (s.mean.power - p.mean.power).abs() / flap_power.abs();
+            assert!(rel < 2.0 * omega / 8.0, "ω = {omega}: {rel}");
+            assert!(close(s.mean.lift, p.mean.lift, 1e-12));
+        }
+    }
+
+    #[test]
+    fn finite_amplitude_vanishes_with_the_angles() {
+        // Every angle of the wingbeat scaled by ε: the lift is O(ε) and the
+        // correction O(ε³) (the weight 1 − O(ϕ²), the third-order angle
+        // terms), so its relative size falls as ε²: the ratio between
+        // ε = 0.1 and 0.01 is 1e-2 to within the next order (allowed
+        // 0.8e-2 to 1.2e-2), and the power likewise.
+        let wing = Wing::new(8.0).unwrap();
+        let rel = |eps: f64| {
+            let kin = Wingbeat {
+                omega: 0.8,
+                flap_amplitude: 3.0 * eps,
+                twist_ratio: 0.4,
+                mean_root_twist: 0.6 * eps,
+                mean_twist_gradient: -0.2 * eps,
+                mean_flap_angle: eps,
+                ..Default::default()
+            }
+            .kinematics();
+            let p = wingbeat::analyse(&wing, &kin);
+            let f = analyse_corrected(&wing, &kin, only(true, false));
+            (
+                (f.mean.lift / p.mean.lift - 1.0).abs(),
+                (f.mean.power / p.mean.power - 1.0).abs(),
+            )
+        };
+        let (l1, p1) = rel(0.1);
+        let (l2, p2) = rel(0.01);
+        assert!(
+            l1 > 1e-4 && (0.8e-2..1.2e-2).contains(&(l2 / l1)),
+            "{l1} {l2}"
+        );
+        assert!(
+            p1 > 1e-4 && (0.8e-2..1.2e-2).contains(&(p2 / p1)),
+            "{p1} {p2}"
+        );
+    }
+
+    #[test]
+    fn finite_amplitude_tilts_the_mean_lift_by_j0() {
+        // ϕ̄ = 0, rigid wing, ᾱ1 = 0: the lift's harmonic has no partner in
+        // cos ϕ (whose odd harmonics vanish), and of the third-order angle
+        // terms only −α_g0³/6 has a mean, so exactly
+        // ⟨L⟩ = L_paper·J0(Φ)·(1 − α_g0²/6).
+        let wing = Wing::new(6.0).unwrap();
+        let a = 0.05;
+        let kin = Wingbeat {
+            omega: 1.0,
+            flap_amplitude: 0.35,
+            mean_root_twist: a,
+            ..Default::default()
+        }
+        .kinematics();
+        let p = wingbeat::analyse(&wing, &kin);
+        let f = analyse_corrected(&wing, &kin, only(true, false));
+        let j0 = super::super::finite_amplitude::bessel_j(0, 0.35);
+        assert!(close(
+            f.mean.lift,
+            p.mean.lift * j0 * (1.0 - a * a / 6.0),
+            1e-13
+        ));
+        // The glide's induced drag is tilted the same way on average.
+        assert!(f.mean.induced_drag < p.mean.induced_drag);
+    }
+
+    #[test]
+    fn shed_wake_in_plunge() {
+        // Pure heave h' = Re[iq e^{iωt}] drives mode 1 alone (through α0), and
+        // only a_1 carries the heave's power: P = Re(K_11/A_1)·P_qs exactly.
+        // In strip theory (K_11 → A_1·C) that is Garrick's (1936) plunging
+        // airfoil, P = F·P_qs. The shed wake takes energy: η falls.
+        let a = 8.0;
+        let wing = Wing::new(a).unwrap();
+        let omega = 0.25 * a;
+        let mut kin = Kinematics {
+            omega,
+            ..Default::default()
+        };
+        kin.heave_rate = Signal::first(0.0, 0.0, -0.01);
+        let p = wingbeat::analyse(&wing, &kin);
+        let s = analyse_corrected(&wing, &kin, only(false, true));
+        let k = shed_wake::lag_matrix(a, shed_wake::root_reduced_frequency(omega, a));
+        let a1 = series::a_n(a, 1);
+        assert!(close(s.mean.power, k[0][0].re / a1 * p.mean.power, 1e-12));
+        assert!(s.mean.power < p.mean.power);
+        assert!(s.efficiency_classic.unwrap() < p.efficiency_classic.unwrap());
+    }
+}

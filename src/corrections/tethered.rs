@@ -1,0 +1,283 @@
+//! The corrected model's cycle means for the tethered standard wingbeat,
+//! for fast trims: the frequency-dependent set-up (the Theodorsen function
+//! and the mode factors, `cycle::Core`) once per speed, then the means at
+//! any (ᾱ_g0, Φ) from the wingbeat's signals without the full cycle
+//! analysis (no moments, no side force, no largest section lift).
+//!
+//! `tests` checks every mean against `cycle::analyse_corrected`.
+
+use super::cycle::Core;
+use super::finite_amplitude::{product, Weight};
+use super::shed_wake::LAGGED_MODES;
+use super::Corrections;
+use crate::lifting_line::{var, Wing};
+use crate::wingbeat::Signal;
+use crate::wingbeat::Wingbeat;
+
+/// The cycle means of one wing [ρSv², ρSv³].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Means {
+    /// Mean lift [ρSv²].
+    pub lift: f64,
+    /// Mean thrust [ρSv²].
+    pub thrust: f64,
+    /// Mean power [ρSv³].
+    pub power: f64,
+    /// Thrust of the same wing gliding at the mean angles, T_glide [ρSv²].
+    pub glide_thrust: f64,
+}
+
+/// The tethered standard wingbeat at one frequency, on one wing.
+#[derive(Debug, Clone)]
+pub struct Tethered {
+    core: Core,
+    finite_amplitude: bool,
+    omega: f64,
+    twist_ratio: f64,
+    mean_twist_gradient: f64,
+    mean_flap_angle: f64,
+    /// Induced-drag form entries d00, d01, d11 [ρSv²].
+    induced: (f64, f64, f64),
+    /// Quasi-steady power per (1 − κ)q², q = Φω [ρSv³]: (A/2)·(16/π)·S2/2.
+    power_qs: f64,
+}
+
+/// Secant steps of [`Tethered::root_angle`] at most.
+const ROOT_STEPS: usize = 30;
+
+impl Tethered {
+    /// Set up for dimensionless frequency ω, twist ratio κ, mean twist
+    /// gradient ᾱ1 [rad] and mean flap angle ϕ̄ [rad].
+    pub fn new(
+        wing: &Wing,
+        c: Corrections,
+        omega: f64,
+        twist_ratio: f64,
+        mean_twist_gradient: f64,
+        mean_flap_angle: f64,
+    ) -> Tethered {
+        let d = &wing.forms().induced_drag.0;
+        Tethered {
+            core: Core::new(wing, omega, c),
+            finite_amplitude: c.finite_amplitude,
+            omega,
+            twist_ratio,
+            mean_twist_gradient,
+            mean_flap_angle,
+            induced: (
+                d[var::ALPHA0][var::ALPHA0],
+                d[var::ALPHA0][var::ALPHA1],
+                d[var::ALPHA1][var::ALPHA1],
+            ),
+            power_qs: 0.5 * wing.aspect_ratio() * 8.0 / std::f64::consts::PI * wing.sums().s2,
+        }
+    }
+
+    fn beat(&self, a: f64, phi: f64) -> crate::wingbeat::Kinematics {
+        Wingbeat {
+            omega: self.omega,
+            flap_amplitude: phi,
+            twist_ratio: self.twist_ratio,
+            mean_root_twist: a,
+            mean_twist_gradient: self.mean_twist_gradient,
+            mean_flap_angle: self.mean_flap_angle,
+            ..Default::default()
+        }
+        .kinematics()
+    }
+
+    /// The mean lift of one wing [ρSv²] at root angle a [rad], Φ [rad].
+    pub fn lift(&self, a: f64, phi: f64) -> f64 {
+        let kin = self.beat(a, phi);
+        self.lift_with(&kin, &self.core.weight(&kin.flap_angle))
+    }
+
+    fn lift_with(&self, kin: &crate::wingbeat::Kinematics, w: &Weight) -> f64 {
+        self.core
+            .lift(&kin.load_signals(), w, self.core.extra(kin).as_ref())
+    }
+
+    /// The mean root angle ᾱ_g0 [rad] at which one wing's mean lift is
+    /// `lift` [ρSv²] for flap amplitude Φ [rad], by the secant method from
+    /// `guess` [rad] (the lift is linear in ᾱ_g0 but for the third-order
+    /// angle terms, so two steps are exact without them).
+    pub fn root_angle(&self, lift: f64, phi: f64, guess: f64) -> f64 {
+        self.root_angle_with(lift, phi, guess, &self.weight(phi))
+    }
+
+    /// The weight cos ϕ(t) at flap amplitude Φ [rad] (it depends on Φ and
+    /// ϕ̄ alone), to share between evaluations at one Φ.
+    pub fn weight(&self, phi: f64) -> Weight {
+        self.core.weight(&self.beat(0.0, phi).flap_angle)
+    }
+
+    /// The mean lift at Φ as the cubic ℓ0 + ℓ1·a + ℓ2·a² + ℓ3·a³ in the
+    /// root angle a (exact: α0 = a enters the linear drive once and the
+    /// third-order angle terms of `finite_amplitude` as −a³/6, −a²·α1/2 and
+    /// a·(−g1²/2 − g1·ϕ'), with g1 the twist gradient and α1 = g1 + ϕ').
+    fn lift_cubic(&self, phi: f64, w: &Weight) -> [f64; 4] {
+        let kin = self.beat(0.0, phi);
+        let (g1, rate) = (kin.twist_gradient, kin.flap_rate);
+        let alpha1 = kin.alpha1();
+        let zero = Signal::default();
+        let (q, r) = if self.finite_amplitude {
+            let g11 = product(&g1, &g1);
+            (
+                g11.combine(-0.5, &product(&g1, &rate), -1.0),
+                product(&g11, &g1).combine(-1.0 / 6.0, &product(&g11, &rate), -0.5),
+            )
+        } else {
+            (zero, zero)
+        };
+        let fa = if self.finite_amplitude { 1.0 } else { 0.0 };
+        // The mode drives per power p of a (a⁰, a¹, a², a³).
+        let drive = |p: usize, m: usize| {
+            let (cn, s) = self.core.mode_shapes(m);
+            let first = if m == 0 { 1.0 } else { 0.0 };
+            match p {
+                0 => alpha1.combine(cn, &r, fa * s[3]),
+                1 => Signal::constant(first).combine(1.0, &q, fa * s[2]),
+                2 => alpha1.combine(-0.5 * fa * s[1], &zero, 0.0),
+                _ => Signal::constant(-fa * s[0] / 6.0),
+            }
+        };
+        let d: [[Signal; LAGGED_MODES]; 4] =
+            [0, 1, 2, 3].map(|p| std::array::from_fn(|m| drive(p, m)));
+        d.map(|x| self.core.lift_of_drives(&x, w))
+    }
+
+    /// [`Tethered::root_angle`] with the weight of this Φ: Newton's method
+    /// on [`Tethered::lift_cubic`] from `guess`, the secant on the full lift
+    /// if that fails.
+    pub fn root_angle_with(&self, lift: f64, phi: f64, guess: f64, w: &Weight) -> f64 {
+        let l = self.lift_cubic(phi, w);
+        let mut x = guess;
+        for _ in 0..ROOT_STEPS {
+            let f = l[0] + x * (l[1] + x * (l[2] + x * l[3])) - lift;
+            let df = l[1] + x * (2.0 * l[2] + 3.0 * x * l[3]);
+            let step = -f / df;
+            if !step.is_finite() {
+                break;
+            }
+            x += step;
+            if step.abs() <= 1e-15 * (1.0 + x.abs()) {
+                return x;
+            }
+        }
+        self.root_angle_secant(lift, phi, guess, w)
+    }
+
+    /// The secant method on the full lift (the fallback).
+    fn root_angle_secant(&self, lift: f64, phi: f64, guess: f64, w: &Weight) -> f64 {
+        let at = |a: f64| self.lift_with(&self.beat(a, phi), w) - lift;
+        let (mut x0, mut x1) = (guess, guess * (1.0 + 1e-3) + 1e-6);
+        let mut f0 = at(x0);
+        for _ in 0..ROOT_STEPS {
+            let f1 = at(x1);
+            let step = if f1 == f0 {
+                0.0
+            } else {
+                -f1 * (x1 - x0) / (f1 - f0)
+            };
+            if !step.is_finite() || step.abs() <= 1e-13 * (1.0 + x1.abs()) {
+                return x1 + if step.is_finite() { step } else { 0.0 };
+            }
+            (x0, f0) = (x1, f1);
+            x1 += step;
+        }
+        x1
+    }
+
+    /// The cycle means at mean root angle a = ᾱ_g0 [rad] and flap
+    /// amplitude Φ [rad].
+    pub fn means(&self, a: f64, phi: f64) -> Means {
+        self.means_with(a, phi, &self.weight(phi))
+    }
+
+    /// [`Tethered::means`] with the weight of this Φ.
+    pub fn means_with(&self, a: f64, phi: f64, w: &Weight) -> Means {
+        let kin = self.beat(a, phi);
+        let u = kin.load_signals();
+        let p = self.core.parts(&u, w, self.core.extra(&kin).as_ref());
+        // ⟨ϕ'·α1⟩ = (1 − κ)q²/2 of the quasi-steady power form.
+        let q = phi * self.omega;
+        let power = self.power_qs * (1.0 - self.twist_ratio) * q * q + p.power_change;
+        let (d00, d01, d11) = self.induced;
+        let b = self.mean_twist_gradient;
+        let glide = d00 * a * a + 2.0 * d01 * a * b + d11 * b * b;
+        let scale = if self.finite_amplitude {
+            self.mean_flap_angle.cos()
+        } else {
+            1.0
+        };
+        Means {
+            lift: p.lift,
+            thrust: power - p.drag,
+            power,
+            glide_thrust: -scale * glide,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::corrections::cycle::analyse_corrected;
+    use crate::wingbeat::Wingbeat;
+
+    #[test]
+    fn closed_form_means_match_the_general_analysis() {
+        // The same formulas through the fast path (no full cycle analysis)
+        // and the general one: agreement to rounding, 1e-11 relative.
+        for c in [
+            Corrections::ALL,
+            Corrections {
+                finite_chord: true,
+                finite_amplitude: false,
+                shed_wake: true,
+            },
+            Corrections {
+                finite_chord: false,
+                finite_amplitude: true,
+                shed_wake: false,
+            },
+        ] {
+            let wing =
+                crate::corrections::wing(7.0, crate::corrections::Model::Corrected(c)).unwrap();
+            for (omega, phi, kappa, a1, mean_flap) in [
+                (0.8, 0.35, 0.5, 0.0, 0.0),
+                (1.5, 0.6, 0.9, -0.02, 0.1),
+                (0.3, 0.2, 0.0, 0.03, -0.15),
+            ] {
+                let t = Tethered::new(&wing, c, omega, kappa, a1, mean_flap);
+                let a = 0.07;
+                let kin = Wingbeat {
+                    omega,
+                    flap_amplitude: phi,
+                    twist_ratio: kappa,
+                    mean_root_twist: a,
+                    mean_twist_gradient: a1,
+                    mean_flap_angle: mean_flap,
+                    ..Default::default()
+                }
+                .kinematics();
+                let g = analyse_corrected(&wing, &kin, c);
+                let m = t.means(a, phi);
+                for (x, y, name) in [
+                    (m.lift, g.mean.lift, "lift"),
+                    (m.thrust, g.mean.thrust, "thrust"),
+                    (m.power, g.mean.power, "power"),
+                    (m.glide_thrust, g.glide_thrust, "glide"),
+                ] {
+                    assert!(
+                        (x - y).abs() <= 1e-11 * y.abs().max(1e-6),
+                        "{c:?} ω = {omega}: {name} {x} vs {y}"
+                    );
+                }
+                // The root angle inverts the lift.
+                let back = t.root_angle(m.lift, phi, 0.5 * a);
+                assert!((back - a).abs() < 1e-12, "{back}");
+            }
+        }
+    }
+}
