@@ -36,6 +36,16 @@ pub enum Warning {
 }
 
 impl Warning {
+    /// Whether two warnings are of the same kind ([`Warning::kind`]), by
+    /// their variant (and name, for small angles) rather than by comparing
+    /// texts.
+    pub fn same_kind(&self, other: &Warning) -> bool {
+        match (self, other) {
+            (Warning::SmallAngle(a, _), Warning::SmallAngle(b, _)) => a == b,
+            _ => std::mem::discriminant(self) == std::mem::discriminant(other),
+        }
+    }
+
     /// What the warning is about, the same for every value.
     pub fn kind(&self) -> &'static str {
         match self {
@@ -138,5 +148,31 @@ impl Warnings {
     /// The messages, for the JS boundary.
     pub fn texts(&self) -> Vec<String> {
         self.0.iter().map(ToString::to_string).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn same_kind_agrees_with_kind() {
+        let all = [
+            Warning::AspectRatio(3.0),
+            Warning::Omega(4.0),
+            Warning::SmallAngle("flap amplitude Φ", 0.4),
+            Warning::SmallAngle("climb angle γ", 0.5),
+            Warning::SmallAngle("flap amplitude Φ", 0.7),
+            Warning::AttachedFlow(1.7),
+            Warning::Stall(2.0, 1.6),
+            Warning::Power(9.0, 6.0),
+            Warning::Unstable(0.1),
+            Warning::Unstable(0.3),
+        ];
+        for a in &all {
+            for b in &all {
+                assert_eq!(a.same_kind(b), a.kind() == b.kind(), "{a:?} {b:?}");
+            }
+        }
     }
 }

@@ -141,32 +141,36 @@ impl Flight {
         let n_glide = last.get().unwrap_or_else(|| need(x_glide));
         let n_hi = need(x_hi);
         let mut best = (x_hi, Limit::Angle);
-        // One limit: None if it already binds at the glide (no climb at
-        // all), else its root into `best` where it binds first.
-        let mut solve_limit = |limit: Limit, g: &dyn Fn(Need) -> (f64, f64), track: &mut Track| {
-            let at_glide = g(n_glide).0;
-            if limit != Limit::Power && at_glide > 0.0 {
-                return None;
-            }
-            if g(n_hi).0 > 0.0 {
-                let x = if at_glide >= 0.0 {
-                    x_glide
-                } else {
-                    let x0 = track.predict(v).unwrap_or(x_glide.max(0.0));
-                    solve::newton(|x| g(need(x)), x_glide, x_hi, x0, ANGLE_TOL)
-                };
-                track.push(v, x);
-                if x < best.0 {
-                    best = (x, limit);
+        // One limit: no climb at all if it already binds at the glide, else
+        // its root into `best` where it binds first. A macro, so that each
+        // limit is called directly (not through a trait object) in its
+        // Newton iteration.
+        macro_rules! solve_limit {
+            ($limit:expr, $g:expr, $track:expr) => {{
+                let (limit, g, track): (Limit, _, &mut Track) = ($limit, $g, $track);
+                let at_glide = g(n_glide).0;
+                if limit != Limit::Power && at_glide > 0.0 {
+                    return None;
                 }
-            }
-            Some(())
-        };
+                if g(n_hi).0 > 0.0 {
+                    let x = if at_glide >= 0.0 {
+                        x_glide
+                    } else {
+                        let x0 = track.predict(v).unwrap_or(x_glide.max(0.0));
+                        solve::newton(|x| g(need(x)), x_glide, x_hi, x0, ANGLE_TOL)
+                    };
+                    track.push(v, x);
+                    if x < best.0 {
+                        best = (x, limit);
+                    }
+                }
+            }};
+        }
         let [t_power, t_root, t_tip, t_amplitude] = &mut start.limits;
-        solve_limit(Limit::Power, &power, t_power)?;
-        solve_limit(Limit::Stall, &stall(sl.per_alpha1_root), t_root)?;
-        solve_limit(Limit::Stall, &stall(sl.per_alpha1_tip), t_tip)?;
-        solve_limit(Limit::Amplitude, &amplitude, t_amplitude)?;
+        solve_limit!(Limit::Power, power, t_power);
+        solve_limit!(Limit::Stall, stall(sl.per_alpha1_root), t_root);
+        solve_limit!(Limit::Stall, stall(sl.per_alpha1_tip), t_tip);
+        solve_limit!(Limit::Amplitude, amplitude, t_amplitude);
         let angle = best.0.asin();
         Some(Climb {
             rate: v * best.0,

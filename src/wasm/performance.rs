@@ -320,7 +320,7 @@ impl WarningRanges {
     /// Record the warnings at one speed [m/s].
     pub(super) fn add(&mut self, speed: f64, warnings: impl IntoIterator<Item = Warning>) {
         for w in warnings {
-            match self.0.iter_mut().find(|e| e.0.kind() == w.kind()) {
+            match self.0.iter_mut().find(|e| e.0.same_kind(&w)) {
                 Some(e) => {
                     e.1 = e.1.min(speed);
                     e.2 = e.2.max(speed);
