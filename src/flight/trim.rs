@@ -247,23 +247,7 @@ impl Flight {
                 let cycle = FreeCycle::new(self, omega, alpha0);
                 let forms = self.wing.forms();
                 let thrust_of = cycle.quadratic(&forms.thrust);
-                let (c2, c1, c0) = (thrust_of.0, thrust_of.1, thrust_of.2 - thrust);
-                let disc = c1 * c1 - 4.0 * c2 * c0;
-                if c2.is_nan() || c2 <= 0.0 {
-                    return Err(NoTrim::NoThrust);
-                }
-                // No real root: less thrust is needed than any amplitude
-                // gives (a descent steeper than the glide).
-                if disc.is_nan() || disc < 0.0 {
-                    return Err(NoTrim::SteeperThanGlide);
-                }
-                let phi = (-c1 + disc.sqrt()) / (2.0 * c2);
-                if phi.is_nan() || phi < 0.0 {
-                    return Err(NoTrim::SteeperThanGlide);
-                }
-                if phi.is_nan() || phi > wingbeat::FLAP_AMPLITUDE_MAX {
-                    return Err(NoTrim::Amplitude(phi));
-                }
+                let phi = amplitude_for((thrust_of.0, thrust_of.1, thrust_of.2 - thrust))?;
                 let power = free::at(cycle.quadratic(&forms.power), phi);
                 let mean_thrust = free::at(thrust_of, phi);
                 let (max_section_lift, max_alpha) = cycle.extremes(self, phi);
@@ -315,23 +299,7 @@ impl Flight {
         let t0 = self.cycle(omega, alpha0, 0.0).mean.thrust;
         let tp = self.cycle(omega, alpha0, 1.0).mean.thrust;
         let tm = self.cycle(omega, alpha0, -1.0).mean.thrust;
-        let (c2, c1, c0) = (0.5 * (tp + tm) - t0, 0.5 * (tp - tm), t0 - thrust);
-        let disc = c1 * c1 - 4.0 * c2 * c0;
-        if c2.is_nan() || c2 <= 0.0 {
-            return Err(NoTrim::NoThrust);
-        }
-        // No real root: less thrust is needed than any amplitude gives (a
-        // descent steeper than the glide).
-        if disc.is_nan() || disc < 0.0 {
-            return Err(NoTrim::SteeperThanGlide);
-        }
-        let phi = (-c1 + disc.sqrt()) / (2.0 * c2);
-        if phi.is_nan() || phi < 0.0 {
-            return Err(NoTrim::SteeperThanGlide);
-        }
-        if phi > wingbeat::FLAP_AMPLITUDE_MAX {
-            return Err(NoTrim::Amplitude(phi));
-        }
+        let phi = amplitude_for((0.5 * (tp + tm) - t0, 0.5 * (tp - tm), t0 - thrust))?;
         if self.model.is_quadratic() {
             return Ok((alpha0, phi, self.cycle(omega, alpha0, phi)));
         }
@@ -483,6 +451,28 @@ const SECANT_STEPS: usize = 12;
 
 /// Largest number of secant steps of [`Flight::trim_general`].
 const ITERATIONS: usize = 40;
+
+/// The flap amplitude Φ ≥ 0 at which the thrust excess c2·Φ² + c1·Φ + c0
+/// (thrust minus thrust needed) vanishes, or why there is none.
+fn amplitude_for((c2, c1, c0): free::Quadratic) -> Result<f64, NoTrim> {
+    if c2.is_nan() || c2 <= 0.0 {
+        return Err(NoTrim::NoThrust);
+    }
+    // No real root: less thrust is needed than any amplitude gives (a
+    // descent steeper than the glide).
+    let disc = c1 * c1 - 4.0 * c2 * c0;
+    if disc.is_nan() || disc < 0.0 {
+        return Err(NoTrim::SteeperThanGlide);
+    }
+    let phi = (-c1 + disc.sqrt()) / (2.0 * c2);
+    if phi.is_nan() || phi < 0.0 {
+        return Err(NoTrim::SteeperThanGlide);
+    }
+    if phi > wingbeat::FLAP_AMPLITUDE_MAX {
+        return Err(NoTrim::Amplitude(phi));
+    }
+    Ok(phi)
+}
 
 /// Validity and limit warnings for one trimmed state.
 pub fn trim_warnings(flight: &Flight, t: &Trim) -> Warnings {
