@@ -175,6 +175,19 @@ mod tests {
         assert!((m - 1.3).abs() < 1e-8);
         let n = newton(|x| (x * x * x - 2.0, 3.0 * x * x), 0.0, 3.0, 0.0, 1e-14);
         assert!((n - 2f64.cbrt()).abs() < 1e-13);
+        // An infinite derivative (a vertical tangent, here at the start)
+        // bisects rather than stopping on the zero-length step it gives.
+        let sqrt_root = newton(
+            |x: f64| {
+                let r = x.max(0.0).sqrt();
+                (r - 0.5, if r > 0.0 { 0.5 / r } else { f64::INFINITY })
+            },
+            -1.0,
+            1.0,
+            0.0,
+            1e-14,
+        );
+        assert!((sqrt_root - 0.25).abs() < 1e-13, "{sqrt_root}");
         // A kinked function still converges to its corner.
         let k = minimise(|x: f64| (x - 0.7).abs(), 0.0, 2.0, 1e-10);
         assert!((k - 0.7).abs() < 1e-9);
