@@ -1,5 +1,7 @@
 //! The climb rate: the largest sustained flight-path angle at one speed.
 
+use super::free::{FreeCycle, Frozen};
+use super::trim::amplitude_for;
 use super::{Flight, Mode};
 use crate::corrections::tethered::Tethered;
 use crate::solve;
@@ -228,30 +230,60 @@ impl Flight {
         if tethered.limited_by == Limit::Angle {
             return self.climb_general(v);
         }
-        // The tethered angle is one end of the bracket; the other is
-        // searched for on the side where the free root lies.
-        let above = excess(g_t) <= 0.0;
-        let mut width = 1e-4 + 1e-3 * g_t.abs();
-        for _ in 0..6 {
-            let other = if above {
-                (g_t + width).min(GAMMA_MAX)
-            } else {
-                (g_t - width).max(lo)
-            };
-            let e = excess(other);
-            if (e > 0.0) == above {
-                let (a, b) = if above { (g_t, other) } else { (other, g_t) };
-                let g = solve::root(excess, a, b, ANGLE_TOL)?;
+        if self.mode == Mode::Free && self.model.is_quadratic() {
+            return self
+                .climb_free_frozen(v, g0, g_t)
+                .or_else(|| self.climb_general(v));
+        }
+        let width = 1e-4 + 1e-3 * g_t.abs();
+        match root_near(excess, g_t, width, lo) {
+            Some(g) => {
                 let known = seen.get().into_iter().find(|s| s.0 == g).map(|s| s.1);
-                return Some(self.classify_from(
+                Some(self.classify_from(
                     v,
                     g,
                     known.unwrap_or_else(|| self.excesses(v, g, ev.as_ref())),
-                ));
+                ))
             }
-            width *= 8.0;
+            None => self.climb_general(v),
         }
-        self.climb_general(v)
+    }
+
+    /// The free climb of the paper's model, from the tethered climb angle
+    /// γ_t: the excess of a [`Frozen`] cycle (the body's response held at
+    /// the mean α0 of the last angle, the mean state exact) is solved for
+    /// its root, the cycle frozen again there, until the angle stays put.
+    /// The response depends on α0 only weakly, so two or three rounds do;
+    /// at the fixed point the frozen excess is the free trim's. None if a
+    /// round finds no root (the caller searches the whole range then).
+    fn climb_free_frozen(&self, v: f64, g0: f64, g_t: f64) -> Option<Climb> {
+        let lo = g0 + 1e-12 * (1.0 + g0.abs());
+        let omega = self.omega(v);
+        let pa = self.bird.power_available_w.max(1e-12);
+        let cmax = self.bird.max_lift_coefficient;
+        let rho_sv3 = self.density * self.one_wing * v.powi(3);
+        let (mut g, mut width) = (g_t, 1e-4 + 1e-3 * g_t.abs());
+        for _ in 0..8 {
+            let (lift, _) = self.requirements(v, g);
+            let frozen = Frozen::new(self, &FreeCycle::new(self, omega, self.mean_alpha0(lift)));
+            let excesses = |g: f64| {
+                let (lift, thrust) = self.requirements(v, g);
+                let a0 = self.mean_alpha0(lift);
+                let (c2, c1, c0) = frozen.thrust(a0);
+                let phi = amplitude_for((c2, c1, c0 - thrust)).ok()?;
+                let power = 2.0 * frozen.power(a0, phi) * rho_sv3;
+                let cl = frozen.max_section_lift(self, a0, phi);
+                Some(((power - pa) / pa, cl / cmax - 1.0))
+            };
+            let next = root_near(|x| excess_of(excesses(x), g0, x), g, width, lo)?;
+            let change = (next - g).abs();
+            g = next;
+            if change <= 1e-10 * g.abs().max(1e-3) {
+                return Some(self.classify_from(v, g, excesses(g)));
+            }
+            width = (4.0 * change).max(1e-12 * (1.0 + g.abs()));
+        }
+        None
     }
 
     /// Relative excesses over the power and stall limits at speed v and
@@ -302,6 +334,28 @@ impl Flight {
             limited_by,
         }
     }
+}
+
+/// The root of `excess` (≤ 0 below, > 0 above) near γ = `g`: `g` is one end
+/// of the bracket and the other is searched for on the side where the root
+/// lies, `width` away and then eightfold wider, within [lo, GAMMA_MAX];
+/// None if six widenings find no sign change.
+fn root_near(mut excess: impl FnMut(f64) -> f64, g: f64, width: f64, lo: f64) -> Option<f64> {
+    let above = excess(g) <= 0.0;
+    let mut width = width;
+    for _ in 0..6 {
+        let other = if above {
+            (g + width).min(GAMMA_MAX)
+        } else {
+            (g - width).max(lo)
+        };
+        if (excess(other) > 0.0) == above {
+            let (a, b) = if above { (g, other) } else { (other, g) };
+            return solve::root(excess, a, b, ANGLE_TOL);
+        }
+        width *= 8.0;
+    }
+    None
 }
 
 /// The larger of the power and stall excesses at γ; where there is no trim,
@@ -417,14 +471,29 @@ mod tests {
 
     #[test]
     fn free_climb_from_the_tethered_angle_matches_general_search() {
-        // The bracket about the tethered angle against the search over the
-        // whole range: both solve the same excess to 1e-11 in the angle.
-        for (kappa, aft) in [(0.0, 0.0), (0.5, 0.01), (0.8, -0.005)] {
+        // The frozen-response iteration from the tethered angle against
+        // the search over the whole range on full free trims: both solve
+        // the same excess to 1e-11 in the angle. With sweep the thrust has
+        // a term linear in Φ, and a root above the centre of mass couples
+        // the thrust into the pitch.
+        let cases = [
+            (0.0, 0.0, 0.0, 0.0),
+            (0.5, 0.01, 0.0, 0.0),
+            (0.8, -0.005, 0.0, 0.0),
+            (0.5, 0.005, 0.1, 0.01),
+        ];
+        for (kappa, aft, sweep, above) in cases {
             let b = crate::flight::Bird {
                 root_aft_m: aft,
+                root_above_m: above,
                 ..pigeon()
             };
-            let f = Flight::new(b, stroke(kappa), 1.225, Mode::Free).unwrap();
+            let s = Stroke {
+                sweep_amplitude: sweep,
+                sweep_phase: 0.6,
+                ..stroke(kappa)
+            };
+            let f = Flight::new(b, s, 1.225, Mode::Free).unwrap();
             for k in 0..120 {
                 let v = 3.0 + 0.2 * k as f64;
                 let (fast, slow) = (f.climb(v), f.climb_general(v));

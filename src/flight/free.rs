@@ -127,3 +127,79 @@ impl FreeCycle {
 pub(super) fn at((c2, c1, c0): Quadratic, phi: f64) -> f64 {
     (c2 * phi + c1) * phi + c0
 }
+
+/// The mean of a quadratic form over load vectors ū + α0·e_α0 as a
+/// quadratic in α0 [(α0², α0, 1) coefficients], for `base` with its α0
+/// entry zero.
+fn in_alpha0(q: &QuadForm, base: &LoadVector) -> Quadratic {
+    let row = &q.0[var::ALPHA0];
+    let cross: f64 = row.iter().zip(base).map(|(m, u)| m * u).sum();
+    (row[var::ALPHA0], 2.0 * cross, q.eval(base))
+}
+
+/// The free cycle at one speed with the body's response held at one mean
+/// α0: thrust, power and the largest section lift as functions of the
+/// mean α0 and of Φ, exact in the mean state (where α0 enters the loads'
+/// quadratic forms) and frozen in the harmonic parts (which depend on α0
+/// only through the body's response, and weakly). At the α0 it was built
+/// for it gives exactly what [`FreeCycle`] gives; the free climb iterates
+/// it to that fixed point.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Frozen {
+    /// Harmonic parts of ⟨T⟩ and ⟨P⟩: (Φ², Φ, 1) coefficients.
+    thrust: Quadratic,
+    power: Quadratic,
+    /// ⟨T⟩ and ⟨P⟩ of the mean state as quadratics in α0.
+    mean_thrust: Quadratic,
+    mean_power: Quadratic,
+    /// Mean α1 [rad].
+    alpha1: f64,
+    /// Harmonic α0 and α1 per unit Φ and of the sweep.
+    flap: (C, C),
+    rest: (C, C),
+}
+
+impl Frozen {
+    /// Freeze the cycle `c`.
+    pub(super) fn new(f: &Flight, c: &FreeCycle) -> Frozen {
+        let forms = f.wing.forms();
+        let mut base = c.mean;
+        base[var::ALPHA0] = 0.0;
+        let harmonic = |q: &QuadForm| {
+            let (a, b, m) = c.quadratic(q);
+            (a, b, m - q.eval(&c.mean))
+        };
+        Frozen {
+            thrust: harmonic(&forms.thrust),
+            power: harmonic(&forms.power),
+            mean_thrust: in_alpha0(&forms.thrust, &base),
+            mean_power: in_alpha0(&forms.power, &base),
+            alpha1: c.mean[var::ALPHA1],
+            flap: (c.per_flap[var::ALPHA0], c.per_flap[var::ALPHA1]),
+            rest: (c.rest[var::ALPHA0], c.rest[var::ALPHA1]),
+        }
+    }
+
+    /// ⟨T⟩ at mean α0 as a quadratic in Φ.
+    pub(super) fn thrust(&self, alpha0: f64) -> Quadratic {
+        let (a, b, c) = self.thrust;
+        (a, b, c + at(self.mean_thrust, alpha0))
+    }
+
+    /// ⟨P⟩ at mean α0 and amplitude Φ [ρSv³].
+    pub(super) fn power(&self, alpha0: f64, phi: f64) -> f64 {
+        at(self.power, phi) + at(self.mean_power, alpha0)
+    }
+
+    /// Largest section |c_l| at mean α0 and amplitude Φ: |mean| plus the
+    /// amplitude of the first harmonic, at the root or the tip.
+    pub(super) fn max_section_lift(&self, f: &Flight, alpha0: f64, phi: f64) -> f64 {
+        let sl = f.wing.section_lift();
+        let at_c1 = |c1: f64| {
+            let h = |(a0, a1): (C, C)| a0.scale(sl.per_alpha0).add(a1.scale(c1));
+            let swing = h(self.flap).scale(phi).add(h(self.rest));
+            (sl.per_alpha0 * alpha0 + c1 * self.alpha1).abs() + swing.0.hypot(swing.1)
+        };
+        at_c1(sl.per_alpha1_root).max(at_c1(sl.per_alpha1_tip))
+    }
+}

@@ -454,7 +454,7 @@ const ITERATIONS: usize = 40;
 
 /// The flap amplitude Φ ≥ 0 at which the thrust excess c2·Φ² + c1·Φ + c0
 /// (thrust minus thrust needed) vanishes, or why there is none.
-fn amplitude_for((c2, c1, c0): free::Quadratic) -> Result<f64, NoTrim> {
+pub(super) fn amplitude_for((c2, c1, c0): free::Quadratic) -> Result<f64, NoTrim> {
     if c2.is_nan() || c2 <= 0.0 {
         return Err(NoTrim::NoThrust);
     }
