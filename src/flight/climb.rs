@@ -262,6 +262,11 @@ impl Flight {
         let pa = self.bird.power_available_w.max(1e-12);
         let cmax = self.bird.max_lift_coefficient;
         let rho_sv3 = self.density * self.one_wing * v.powi(3);
+        // The response depends on the mean α0 only through the sweep's
+        // pitching moment (−λ·M_x) and the thrust's moment about a root
+        // above the centre of mass: without both, the frozen cycle is exact
+        // at every angle and one round is the answer.
+        let exact = self.stroke.sweep_amplitude == 0.0 && self.bird.root_above_m == 0.0;
         let (mut g, mut width) = (g_t, 1e-4 + 1e-3 * g_t.abs());
         for _ in 0..8 {
             let (lift, _) = self.requirements(v, g);
@@ -278,7 +283,7 @@ impl Flight {
             let next = root_near(|x| excess_of(excesses(x), g0, x), g, width, lo)?;
             let change = (next - g).abs();
             g = next;
-            if change <= 1e-10 * g.abs().max(1e-3) {
+            if exact || change <= 1e-10 * g.abs().max(1e-3) {
                 return Some(self.classify_from(v, g, excesses(g)));
             }
             width = (4.0 * change).max(1e-12 * (1.0 + g.abs()));

@@ -203,3 +203,49 @@ impl Frozen {
         at_c1(sl.per_alpha1_root).max(at_c1(sl.per_alpha1_tip))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::fixtures::{pigeon, stroke};
+    use super::*;
+    use crate::flight::{Bird, Mode, Stroke};
+
+    #[test]
+    fn frozen_cycle_is_exact_without_sweep_or_a_raised_root() {
+        // Frozen at one mean α0 and evaluated at another, against the cycle
+        // built there: the same to round-off where the response does not
+        // depend on α0 (no sweep, root level with the centre of mass), and
+        // measurably not with either (so the climb iterates there).
+        for (sweep, above, exact) in [(0.0, 0.0, true), (0.1, 0.0, false), (0.0, 0.01, false)] {
+            let b = Bird {
+                root_aft_m: 0.01,
+                root_above_m: above,
+                ..pigeon()
+            };
+            let s = Stroke {
+                sweep_amplitude: sweep,
+                sweep_phase: 0.6,
+                ..stroke(0.5)
+            };
+            let f = Flight::new(b, s, 1.225, Mode::Free).unwrap();
+            let (omega, a, b0, phi) = (1.1, 0.1, 0.2, 0.4);
+            let frozen = Frozen::new(&f, &FreeCycle::new(&f, omega, a));
+            let there = FreeCycle::new(&f, omega, b0);
+            let forms = f.wing.forms();
+            let thrust = at(there.quadratic(&forms.thrust), phi);
+            let power = at(there.quadratic(&forms.power), phi);
+            let cl = there.extremes(&f, phi).0;
+            let rel = [
+                (at(frozen.thrust(b0), phi) - thrust) / thrust,
+                (frozen.power(b0, phi) - power) / power,
+                (frozen.max_section_lift(&f, b0, phi) - cl) / cl,
+            ];
+            let worst = rel.iter().fold(0.0f64, |m, r| m.max(r.abs()));
+            if exact {
+                assert!(worst < 1e-13, "{rel:?}");
+            } else {
+                assert!(worst > 1e-9, "sweep {sweep}, above {above}: {rel:?}");
+            }
+        }
+    }
+}
