@@ -264,25 +264,13 @@ pub fn stability(wing: &Wing, body: &Body, kin: &Kinematics) -> Stability {
 }
 
 /// The largest real part of the roots of s³ + b·s² + c·s + d: one real
-/// root by bisection (the cubic changes sign on ±R, R = 1 + max|coef|,
-/// Cauchy's bound), then the quadratic left after dividing it out.
+/// root by Newton's method kept in the bracket ±R (the cubic changes sign
+/// there, R = 1 + max|coef|, Cauchy's bound), then the quadratic left after
+/// dividing it out.
 fn largest_real_root_part(b: f64, c: f64, d: f64) -> f64 {
-    let p = |s: f64| ((s + b) * s + c) * s + d;
+    let p = |s: f64| (((s + b) * s + c) * s + d, (3.0 * s + 2.0 * b) * s + c);
     let r = 1.0 + b.abs().max(c.abs()).max(d.abs());
-    let (mut lo, mut hi) = (-r, r);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        // Stop once the bracket is two adjacent floats.
-        if mid <= lo || mid >= hi {
-            break;
-        }
-        if p(mid) < 0.0 {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    let s1 = 0.5 * (lo + hi);
+    let s1 = crate::solve::newton(p, -r, r, 0.0, 1e-15);
     // s² + (b + s1)s + (c + s1(b + s1)) is what remains.
     let (qb, qc) = (b + s1, c + s1 * (b + s1));
     let disc = qb * qb - 4.0 * qc;
@@ -427,6 +415,12 @@ mod tests {
         // (s − 1)(s + 2)(s + 3): largest 1; (s + 1)(s² + 0.2s + 4): −0.1.
         assert!((largest_real_root_part(4.0, 1.0, -6.0) - 1.0).abs() < 1e-12);
         assert!((largest_real_root_part(1.2, 4.2, 4.0) + 0.1).abs() < 1e-12);
+        // (s + 1)³, a triple root (fixed by round-off only to ε^(1/3) ≈ 6e-6);
+        // (s − 0.5)(s² + 1): the real root beats the imaginary pair; and a
+        // neutral root at 0, s(s + 1)(s + 2).
+        assert!((largest_real_root_part(3.0, 3.0, 1.0) + 1.0).abs() < 1e-5);
+        assert!((largest_real_root_part(-0.5, 1.0, -0.5) - 0.5).abs() < 1e-12);
+        assert!(largest_real_root_part(3.0, 2.0, 0.0).abs() < 1e-15);
     }
 
     #[test]
