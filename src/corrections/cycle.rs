@@ -237,9 +237,37 @@ impl Core {
 /// Analyse one cycle with the corrections `c`, on `wing` (which carries
 /// the finite-chord correction when it was built with it).
 pub fn analyse_corrected(wing: &Wing, kin: &Kinematics, c: Corrections) -> Cycle {
+    Setup::new(wing, kin.omega, c).analyse(wing, kin)
+}
+
+/// The frequency-dependent set-up of [`analyse_corrected`] (the lag
+/// matrices and the mode factors), to share between analyses at one
+/// frequency.
+#[derive(Debug, Clone)]
+pub struct Setup {
+    core: Core,
+    corrections: Corrections,
+}
+
+impl Setup {
+    /// For the wing `wing` at frequency ω [-] with corrections `c`.
+    pub fn new(wing: &Wing, omega: f64, c: Corrections) -> Setup {
+        Setup {
+            core: Core::new(wing, omega, c),
+            corrections: c,
+        }
+    }
+
+    /// [`analyse_corrected`] of `kin`, whose frequency must be this
+    /// set-up's, on the wing it was built for.
+    pub fn analyse(&self, wing: &Wing, kin: &Kinematics) -> Cycle {
+        analyse_with(wing, kin, self.corrections, &self.core)
+    }
+}
+
+fn analyse_with(wing: &Wing, kin: &Kinematics, c: Corrections, core: &Core) -> Cycle {
     let mut cycle = wingbeat::analyse(wing, kin);
     let u = kin.load_signals();
-    let core = Core::new(wing, kin.omega, c);
     let w = core.weight(&kin.flap_angle);
     let extra = core.extra(kin);
     let p = core.parts(&u, &w, extra.as_ref());

@@ -89,35 +89,48 @@ impl Weight {
     /// Exact cycle mean of x(t)·y(t)·w(t) for signals of two harmonics:
     /// Σ over harmonic triples j + l + m = 0 of the complex amplitudes.
     pub fn mean_product(&self, x: &Signal, y: &Signal) -> f64 {
-        // Complex amplitude of harmonic j ≥ 0 (negative j: conjugate):
-        // X_0 = mean, X_j = (c_j − i s_j)/2.
-        fn amp(mean: f64, c: &[f64], s: &[f64], j: i32) -> (f64, f64) {
-            let k = j.unsigned_abs() as usize;
-            if k == 0 {
-                return (mean, 0.0);
-            }
-            if k > c.len() {
-                return (0.0, 0.0);
-            }
-            let sign = if j > 0 { -1.0 } else { 1.0 };
-            (0.5 * c[k - 1], sign * 0.5 * s[k - 1])
-        }
-        let h = HARMONICS as i32;
+        let (xa, ya, wa) = (amplitudes(x), amplitudes(y), self.amplitudes());
+        let h = HARMONICS;
         let mut m = 0.0;
-        for j in -h..=h {
-            let (xr, xi) = amp(x.mean, &x.cos, &x.sin, j);
+        for (j, &(xr, xi)) in xa.iter().enumerate() {
             if xr == 0.0 && xi == 0.0 {
                 continue;
             }
-            for l in -h..=h {
-                let (yr, yi) = amp(y.mean, &y.cos, &y.sin, l);
-                let (wr, wi) = amp(self.mean, &self.cos, &self.sin, -(j + l));
+            for (l, &(yr, yi)) in ya.iter().enumerate() {
+                // W_{−(j+l)}, at index −(j + l) + 2h of the offset indices.
+                let (wr, wi) = wa[4 * h - j - l];
                 let (pr, pi) = (xr * yr - xi * yi, xr * yi + xi * yr);
                 m += pr * wr - pi * wi;
             }
         }
         m
     }
+
+    /// The complex amplitudes W_k, k = −4…4, at index k + 4 (as
+    /// [`amplitudes`]).
+    fn amplitudes(&self) -> [(f64, f64); 2 * WEIGHT_HARMONICS + 1] {
+        let mut a = [(0.0, 0.0); 2 * WEIGHT_HARMONICS + 1];
+        a[WEIGHT_HARMONICS] = (self.mean, 0.0);
+        for k in 1..=WEIGHT_HARMONICS {
+            let (c, s) = (0.5 * self.cos[k - 1], 0.5 * self.sin[k - 1]);
+            a[WEIGHT_HARMONICS + k] = (c, -s);
+            a[WEIGHT_HARMONICS - k] = (c, s);
+        }
+        a
+    }
+}
+
+/// The complex amplitudes X_j of a signal, j = −2…2, at index j + 2:
+/// X_0 = mean, X_j = (c_j − i s_j)/2 and X_{−j} its conjugate.
+fn amplitudes(x: &Signal) -> [(f64, f64); 2 * HARMONICS + 1] {
+    let mut a = [(0.0, 0.0); 2 * HARMONICS + 1];
+    a[HARMONICS] = (x.mean, 0.0);
+    for k in 1..=HARMONICS {
+        let (c, s) = (0.5 * x.cos[k - 1], 0.5 * x.sin[k - 1]);
+        a[HARMONICS + k] = (c, -s);
+        a[HARMONICS - k] = (c, s);
+    }
+    a
 }
 
 /// The product of two signals, truncated to [`HARMONICS`] harmonics: exact
@@ -128,26 +141,16 @@ impl Weight {
 /// with a second harmonic).
 pub fn product(x: &Signal, y: &Signal) -> Signal {
     // Complex amplitudes X_j (j = −2..2) as in Weight::mean_product.
-    let amp = |s: &Signal, j: i32| -> (f64, f64) {
-        let k = j.unsigned_abs() as usize;
-        if k == 0 {
-            return (s.mean, 0.0);
-        }
-        let sign = if j > 0 { -1.0 } else { 1.0 };
-        (0.5 * s.cos[k - 1], sign * 0.5 * s.sin[k - 1])
-    };
-    let h = HARMONICS as i32;
+    let (xa, ya) = (amplitudes(x), amplitudes(y));
+    let h = HARMONICS;
     let mut out = Signal::default();
     for m in 0..=h {
-        // Z_m = Σ_{j + l = m} X_j Y_l.
+        // Z_m = Σ_{j + l = m} X_j Y_l, j from m − h to h (offset indices:
+        // j + h from m to 2h, l + h = m + 2h − (j + h)).
         let (mut zr, mut zi) = (0.0, 0.0);
-        for j in -h..=h {
-            let l = m - j;
-            if l.abs() > h {
-                continue;
-            }
-            let (xr, xi) = amp(x, j);
-            let (yr, yi) = amp(y, l);
+        for j in m..=2 * h {
+            let (xr, xi) = xa[j];
+            let (yr, yi) = ya[m + 2 * h - j];
             zr += xr * yr - xi * yi;
             zi += xr * yi + xi * yr;
         }
@@ -155,8 +158,8 @@ pub fn product(x: &Signal, y: &Signal) -> Signal {
             out.mean = zr;
         } else {
             // Z_m = (c − i s)/2.
-            out.cos[m as usize - 1] = 2.0 * zr;
-            out.sin[m as usize - 1] = -2.0 * zi;
+            out.cos[m - 1] = 2.0 * zr;
+            out.sin[m - 1] = -2.0 * zi;
         }
     }
     out

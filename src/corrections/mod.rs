@@ -25,7 +25,7 @@ pub mod shed_wake;
 pub mod tethered;
 
 pub use complex::Complex;
-pub use cycle::analyse_corrected;
+pub use cycle::{analyse_corrected, Setup};
 
 use crate::error::Error;
 use crate::lifting_line::Wing;
@@ -138,5 +138,21 @@ pub fn analyse(wing: &Wing, kin: &Kinematics, model: Model) -> Cycle {
         wingbeat::analyse(wing, kin)
     } else {
         analyse_corrected(wing, kin, model.corrections())
+    }
+}
+
+/// The frequency-dependent set-up of [`analyse`] at frequency ω [-] on
+/// `wing`, to share between analyses at one frequency (None for a
+/// quadratic model, which needs none).
+pub fn setup(wing: &Wing, omega: f64, model: Model) -> Option<Setup> {
+    (!model.is_quadratic()).then(|| Setup::new(wing, omega, model.corrections()))
+}
+
+/// [`analyse`] with the set-up of `kin`'s frequency built by [`setup`] for
+/// the same wing and model: the same cycle.
+pub fn analyse_using(wing: &Wing, kin: &Kinematics, model: Model, setup: Option<&Setup>) -> Cycle {
+    match setup {
+        Some(s) if !model.is_quadratic() => s.analyse(wing, kin),
+        _ => analyse(wing, kin, model),
     }
 }

@@ -77,10 +77,10 @@ fn lag_matrix_with(
     for i in 0..points {
         let theta = (i as f64 + 0.5) * h;
         let inv = Complex::real(1.0) / theodorsen(k0 * theta.sin());
-        for (m, row) in g.iter_mut().enumerate() {
-            let sm = ((2 * m + 1) as f64 * theta).sin();
-            for (n, x) in row.iter_mut().enumerate() {
-                let sn = ((2 * n + 1) as f64 * theta).sin();
+        let modes: [f64; LAGGED_MODES] =
+            std::array::from_fn(|n| ((2 * n + 1) as f64 * theta).sin());
+        for (row, &sm) in g.iter_mut().zip(&modes) {
+            for (x, &sn) in row.iter_mut().zip(&modes) {
                 // (2/π)·2·∫₀^{π/2} (the odd modes' products are symmetric).
                 *x = *x + inv.scale(4.0 / PI * h * sm * sn);
             }

@@ -22,6 +22,7 @@ mod atmosphere;
 mod beat;
 mod bird;
 mod climb;
+mod corrected;
 mod economy;
 mod envelope;
 mod free;
@@ -276,15 +277,26 @@ impl Flight {
     /// Full cycle analysis (either mode) of the wingbeat of amplitude Φ:
     /// the general route, against which the trims' closed forms are tested,
     /// and by which the corrected model trims in free flight.
+    #[cfg(test)]
     fn cycle(&self, omega: f64, alpha0: f64, phi: f64) -> crate::wingbeat::Cycle {
+        self.cycle_using(omega, alpha0, phi, None)
+    }
+
+    /// [`Flight::cycle`] with the model's set-up at ω
+    /// (`corrections::setup`), if built.
+    fn cycle_using(
+        &self,
+        omega: f64,
+        alpha0: f64,
+        phi: f64,
+        setup: Option<&corrections::Setup>,
+    ) -> crate::wingbeat::Cycle {
         use crate::free_flight;
         let kin = self.wingbeat(omega, alpha0, phi).kinematics();
+        let analyse = |k| corrections::analyse_using(&self.wing, k, self.model, setup);
         match self.mode {
-            Mode::Tethered => corrections::analyse(&self.wing, &kin, self.model),
-            Mode::Free => {
-                let (_, free) = free_flight::respond(&self.wing, &self.body(), &kin);
-                corrections::analyse(&self.wing, &free, self.model)
-            }
+            Mode::Tethered => analyse(&kin),
+            Mode::Free => analyse(&free_flight::respond(&self.wing, &self.body(), &kin).1),
         }
     }
 
