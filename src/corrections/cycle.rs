@@ -29,7 +29,7 @@
 
 use std::f64::consts::PI;
 
-use super::finite_amplitude::{self, Weight};
+use super::finite_amplitude::{self, Weight, WeightForm};
 use super::shed_wake::{self, LAGGED_MODES};
 use super::{Complex, Corrections};
 use crate::lifting_line::{var, Wing};
@@ -64,6 +64,43 @@ pub(super) struct Parts {
     pub(super) power_change: f64,
     /// Mean drag D = P − T, the induced drag with the shed wake's energy [ρSv²].
     pub(super) drag: f64,
+}
+
+/// The triple means ⟨x·y·w⟩ of a weight w: by the sum over harmonic
+/// triples ([`Weight`], the general cycle analysis, whose arithmetic the
+/// free trims' golden files pin down) or by its bilinear form
+/// ([`WeightForm`], the tethered trims' fast path; the same means to
+/// rounding).
+pub(super) trait Triple {
+    /// ⟨x·y·w⟩.
+    fn mean_product(&self, x: &Signal, y: &Signal) -> f64;
+    /// ⟨x·w⟩.
+    fn mean(&self, x: &Signal) -> f64 {
+        self.mean_product(x, &Signal::constant(1.0))
+    }
+    /// ⟨a·d·w⟩ and ⟨a·a·w⟩.
+    fn pair(&self, a: &Signal, d: &Signal) -> (f64, f64) {
+        (self.mean_product(a, d), self.mean_product(a, a))
+    }
+}
+
+impl Triple for Weight {
+    fn mean_product(&self, x: &Signal, y: &Signal) -> f64 {
+        Weight::mean_product(self, x, y)
+    }
+}
+
+impl Triple for WeightForm {
+    fn mean_product(&self, x: &Signal, y: &Signal) -> f64 {
+        WeightForm::mean_product(self, x, y)
+    }
+    fn mean(&self, x: &Signal) -> f64 {
+        WeightForm::mean(self, x)
+    }
+    fn pair(&self, a: &Signal, d: &Signal) -> (f64, f64) {
+        let ma = self.apply(a);
+        (WeightForm::mean_with(d, &ma), WeightForm::mean_with(a, &ma))
+    }
 }
 
 impl Core {
@@ -146,9 +183,9 @@ impl Core {
 
     /// The mean lift [ρSv²] of the mode drives `drive`: (A/2)·π·⟨a_1·w⟩
     /// (linear in the drives).
-    pub(super) fn lift_of_drives(&self, drive: &[Signal; LAGGED_MODES], w: &Weight) -> f64 {
+    pub(super) fn lift_of_drives(&self, drive: &[Signal; LAGGED_MODES], w: &impl Triple) -> f64 {
         let a = self.response(drive);
-        self.half_a * PI * w.mean_product(&a[0], &Signal::constant(1.0))
+        self.half_a * PI * w.mean(&a[0])
     }
 
     /// c_n and the shapes of y⁰…y³ of mode m.
@@ -160,7 +197,7 @@ impl Core {
     pub(super) fn lift(
         &self,
         u: &[Signal; var::LEN],
-        w: &Weight,
+        w: &impl Triple,
         extra: Option<&[Signal; 4]>,
     ) -> f64 {
         let (_, drive) = self.drives(u, extra);
@@ -172,7 +209,7 @@ impl Core {
     pub(super) fn parts(
         &self,
         u: &[Signal; var::LEN],
-        w: &Weight,
+        w: &impl Triple,
         extra: Option<&[Signal; 4]>,
     ) -> Parts {
         use var::*;
@@ -184,7 +221,6 @@ impl Core {
             }
         }
         let changed = self.lag.is_some() || extra.is_some();
-        let one = Signal::constant(1.0);
         let (mut lift, mut power_change) = (0.0, 0.0);
         let (linears, drives) = self.drives(u, extra);
         let response = self.response(&drives);
@@ -193,7 +229,7 @@ impl Core {
             let (an, _, i1n, _) = self.modes[m];
             let (linear, drive, a) = (linears[m], drives[m], response[m]);
             if m == 0 {
-                lift = self.half_a * PI * w.mean_product(&a, &one);
+                lift = self.half_a * PI * w.mean(&a);
             }
             if changed {
                 let qs_linear = linear.combine(an, &linear, 0.0);
@@ -202,11 +238,10 @@ impl Core {
                 power_change += self.half_a
                     * (-4.0 * i1n * u[FLAP_RATE].mean_product(&change)
                         - delta_n1 * PI * u[HEAVE_RATE].mean_product(&change));
+                let (ad, aa) = w.pair(&a, &drive);
                 drag += self.half_a
                     * PI
-                    * (w.mean_product(&a, &drive)
-                        - 0.5 * self.ae * w.mean_product(&a, &a)
-                        - n as f64 * w.mean_product(&qs_linear, &qs_linear));
+                    * (ad - 0.5 * self.ae * aa - n as f64 * w.mean_product(&qs_linear, &qs_linear));
             }
         }
         Parts {

@@ -120,6 +120,85 @@ impl Weight {
     }
 }
 
+/// Coefficients of a signal in the basis 1, cos ωt, sin ωt, cos 2ωt,
+/// sin 2ωt.
+const BASIS: usize = 2 * HARMONICS + 1;
+
+fn coefficients(x: &Signal) -> [f64; BASIS] {
+    [x.mean, x.cos[0], x.sin[0], x.cos[1], x.sin[1]]
+}
+
+/// The weight's triple means as a bilinear form over the coefficients of
+/// two signals (the basis 1, cos ωt, sin ωt, cos 2ωt, sin 2ωt):
+/// ⟨x·y·w⟩ = xᵀ M y with M_pq = ⟨b_p·b_q·w⟩, symmetric. The same means as
+/// [`Weight::mean_product`] (to rounding), at a fifth of the cost when one
+/// weight serves many products.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WeightForm([[f64; BASIS]; BASIS]);
+
+impl WeightForm {
+    /// The form of `w`: with C_k = ⟨cos kωt·w⟩ and S_k = ⟨sin kωt·w⟩
+    /// (S_{−k} = −S_k), ⟨cos j·cos l·w⟩ = ½(C_{j−l} + C_{j+l}),
+    /// ⟨sin j·sin l·w⟩ = ½(C_{j−l} − C_{j+l}) and ⟨sin j·cos l·w⟩ =
+    /// ½(S_{j+l} + S_{j−l}).
+    pub fn of(w: &Weight) -> WeightForm {
+        let c = |k: i32| match k.unsigned_abs() as usize {
+            0 => w.mean,
+            k => 0.5 * w.cos[k - 1],
+        };
+        let s = |k: i32| match k {
+            0 => 0.0,
+            k if k > 0 => 0.5 * w.sin[k as usize - 1],
+            k => -0.5 * w.sin[(-k) as usize - 1],
+        };
+        // Basis element p: (harmonic, is sine).
+        let kind = |p: usize| ((p as i32 + 1) / 2, p > 0 && p % 2 == 0);
+        let mut m = [[0.0; BASIS]; BASIS];
+        for (p, row) in m.iter_mut().enumerate() {
+            for (q, x) in row.iter_mut().enumerate() {
+                let ((j, sj), (l, sl)) = (kind(p), kind(q));
+                *x = match (j, l, sj, sl) {
+                    (0, 0, _, _) => c(0),
+                    (0, l, _, false) => c(l),
+                    (0, l, _, true) => s(l),
+                    (j, 0, false, _) => c(j),
+                    (j, 0, true, _) => s(j),
+                    (j, l, false, false) => 0.5 * (c(j - l) + c(j + l)),
+                    (j, l, true, true) => 0.5 * (c(j - l) - c(j + l)),
+                    (j, l, true, false) => 0.5 * (s(j + l) + s(j - l)),
+                    (j, l, false, true) => 0.5 * (s(l + j) + s(l - j)),
+                };
+            }
+        }
+        WeightForm(m)
+    }
+
+    /// M·y: the triple means ⟨b_p·y·w⟩ for each basis element b_p.
+    pub fn apply(&self, y: &Signal) -> [f64; BASIS] {
+        let y = coefficients(y);
+        self.0.map(|row| dot(&row, &y))
+    }
+
+    /// ⟨x·y·w⟩ given M·y from [`WeightForm::apply`].
+    pub fn mean_with(x: &Signal, my: &[f64; BASIS]) -> f64 {
+        dot(&coefficients(x), my)
+    }
+
+    /// ⟨x·y·w⟩.
+    pub fn mean_product(&self, x: &Signal, y: &Signal) -> f64 {
+        WeightForm::mean_with(x, &self.apply(y))
+    }
+
+    /// ⟨x·w⟩.
+    pub fn mean(&self, x: &Signal) -> f64 {
+        dot(&coefficients(x), &self.0[0])
+    }
+}
+
+fn dot(a: &[f64; BASIS], b: &[f64; BASIS]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
 /// The complex amplitudes X_j of a signal, j = −2…2, at index j + 2:
 /// X_0 = mean, X_j = (c_j − i s_j)/2 and X_{−j} its conjugate.
 fn amplitudes(x: &Signal) -> [(f64, f64); 2 * HARMONICS + 1] {
@@ -347,6 +426,40 @@ mod tests {
         };
         let w = Weight::cos_of(&flap);
         assert!((w.mean_product(&y, &y) - brute(&y, &y, &flap)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn weight_form_gives_the_triple_means() {
+        // The bilinear form against the sum over harmonic triples, to
+        // rounding, for weights with and without second harmonics.
+        let x = Signal {
+            mean: 0.3,
+            cos: [0.2, 0.05],
+            sin: [-0.1, 0.02],
+        };
+        let y = Signal {
+            mean: -0.1,
+            cos: [0.4, -0.07],
+            sin: [0.3, 0.11],
+        };
+        for flap in [
+            Signal::first(0.1, 0.35, 0.0),
+            Signal::first(-0.2, 0.2, 0.25),
+            Signal {
+                mean: 0.1,
+                cos: [0.3, 0.05],
+                sin: [0.0, 0.02],
+            },
+        ] {
+            let w = Weight::cos_of(&flap);
+            let f = WeightForm::of(&w);
+            for (a, b) in [(&x, &y), (&y, &x), (&x, &x), (&y, &y)] {
+                let d = f.mean_product(a, b) - w.mean_product(a, b);
+                assert!(d.abs() < 1e-15, "{flap:?}: {d}");
+            }
+            let one = Signal::constant(1.0);
+            assert!((f.mean(&x) - w.mean_product(&x, &one)).abs() < 1e-15);
+        }
     }
 
     #[test]

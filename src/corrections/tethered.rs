@@ -7,7 +7,7 @@
 //! `tests` checks every mean against `cycle::analyse_corrected`.
 
 use super::cycle::Core;
-use super::finite_amplitude::{product, Weight};
+use super::finite_amplitude::{product, WeightForm};
 use super::shed_wake::LAGGED_MODES;
 use super::Corrections;
 use crate::lifting_line::{var, Wing};
@@ -89,10 +89,10 @@ impl Tethered {
     /// The mean lift of one wing [ρSv²] at root angle a [rad], Φ [rad].
     pub fn lift(&self, a: f64, phi: f64) -> f64 {
         let kin = self.beat(a, phi);
-        self.lift_with(&kin, &self.core.weight(&kin.flap_angle))
+        self.lift_with(&kin, &WeightForm::of(&self.core.weight(&kin.flap_angle)))
     }
 
-    fn lift_with(&self, kin: &crate::wingbeat::Kinematics, w: &Weight) -> f64 {
+    fn lift_with(&self, kin: &crate::wingbeat::Kinematics, w: &WeightForm) -> f64 {
         self.core
             .lift(&kin.load_signals(), w, self.core.extra(kin).as_ref())
     }
@@ -107,15 +107,15 @@ impl Tethered {
 
     /// The weight cos ϕ(t) at flap amplitude Φ [rad] (it depends on Φ and
     /// ϕ̄ alone), to share between evaluations at one Φ.
-    pub fn weight(&self, phi: f64) -> Weight {
-        self.core.weight(&self.beat(0.0, phi).flap_angle)
+    pub fn weight(&self, phi: f64) -> WeightForm {
+        WeightForm::of(&self.core.weight(&self.beat(0.0, phi).flap_angle))
     }
 
     /// The mean lift at Φ as the cubic ℓ0 + ℓ1·a + ℓ2·a² + ℓ3·a³ in the
     /// root angle a (exact: α0 = a enters the linear drive once and the
     /// third-order angle terms of `finite_amplitude` as −a³/6, −a²·α1/2 and
     /// a·(−g1²/2 − g1·ϕ'), with g1 the twist gradient and α1 = g1 + ϕ').
-    fn lift_cubic(&self, phi: f64, w: &Weight) -> [f64; 4] {
+    fn lift_cubic(&self, phi: f64, w: &WeightForm) -> [f64; 4] {
         let kin = self.beat(0.0, phi);
         let (g1, rate) = (kin.twist_gradient, kin.flap_rate);
         let alpha1 = kin.alpha1();
@@ -149,7 +149,7 @@ impl Tethered {
     /// [`Tethered::root_angle`] with the weight of this Φ: Newton's method
     /// on [`Tethered::lift_cubic`] from `guess`, the secant on the full lift
     /// if that fails.
-    pub fn root_angle_with(&self, lift: f64, phi: f64, guess: f64, w: &Weight) -> f64 {
+    pub fn root_angle_with(&self, lift: f64, phi: f64, guess: f64, w: &WeightForm) -> f64 {
         let l = self.lift_cubic(phi, w);
         let mut x = guess;
         for _ in 0..ROOT_STEPS {
@@ -168,7 +168,7 @@ impl Tethered {
     }
 
     /// The secant method on the full lift (the fallback).
-    fn root_angle_secant(&self, lift: f64, phi: f64, guess: f64, w: &Weight) -> f64 {
+    fn root_angle_secant(&self, lift: f64, phi: f64, guess: f64, w: &WeightForm) -> f64 {
         let at = |a: f64| self.lift_with(&self.beat(a, phi), w) - lift;
         let (mut x0, mut x1) = (guess, guess * (1.0 + 1e-3) + 1e-6);
         let mut f0 = at(x0);
@@ -195,7 +195,7 @@ impl Tethered {
     }
 
     /// [`Tethered::means`] with the weight of this Φ.
-    pub fn means_with(&self, a: f64, phi: f64, w: &Weight) -> Means {
+    pub fn means_with(&self, a: f64, phi: f64, w: &WeightForm) -> Means {
         let kin = self.beat(a, phi);
         let u = kin.load_signals();
         let p = self.core.parts(&u, w, self.core.extra(&kin).as_ref());
