@@ -298,6 +298,14 @@ impl Setup {
     pub fn analyse(&self, wing: &Wing, kin: &Kinematics) -> Cycle {
         analyse_with(wing, kin, self.corrections, &self.core)
     }
+
+    /// The mean lift of [`Setup::analyse`] alone [ρSv²] (the same number,
+    /// without the rest of the cycle).
+    pub fn lift(&self, kin: &Kinematics) -> f64 {
+        let w = self.core.weight(&kin.flap_angle);
+        self.core
+            .lift(&kin.load_signals(), &w, self.core.extra(kin).as_ref())
+    }
 }
 
 fn analyse_with(wing: &Wing, kin: &Kinematics, c: Corrections, core: &Core) -> Cycle {

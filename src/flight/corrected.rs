@@ -54,9 +54,13 @@ impl Flight {
         // At fixed Φ the mean lift is exactly linear in ᾱ_g0 (α0 enters the
         // load vector linearly and the weight cos ϕ does not depend on it):
         // two cycles give the ᾱ_g0 of the required lift, a third its thrust.
+        let lift_at = |a: f64, phi: f64| match &setup {
+            Some(s) => s.lift(&self.flown(omega, a, phi)),
+            None => cycle(a, phi).mean.lift,
+        };
         let at = |phi: f64| -> (f64, wingbeat::Cycle) {
-            let l0 = cycle(alpha0, phi).mean.lift;
-            let l1 = cycle(alpha0 + 1.0, phi).mean.lift;
+            let l0 = lift_at(alpha0, phi);
+            let l1 = lift_at(alpha0 + 1.0, phi);
             let a0 = alpha0 + (lift - l0) / (l1 - l0);
             (a0, cycle(a0, phi))
         };

@@ -291,12 +291,17 @@ impl Flight {
         phi: f64,
         setup: Option<&corrections::Setup>,
     ) -> crate::wingbeat::Cycle {
-        use crate::free_flight;
+        let kin = self.flown(omega, alpha0, phi);
+        corrections::analyse_using(&self.wing, &kin, self.model, setup)
+    }
+
+    /// The kinematics of the wingbeat of amplitude Φ as flown: in free
+    /// flight with the body's response.
+    fn flown(&self, omega: f64, alpha0: f64, phi: f64) -> crate::wingbeat::Kinematics {
         let kin = self.wingbeat(omega, alpha0, phi).kinematics();
-        let analyse = |k| corrections::analyse_using(&self.wing, k, self.model, setup);
         match self.mode {
-            Mode::Tethered => analyse(&kin),
-            Mode::Free => analyse(&free_flight::respond(&self.wing, &self.body(), &kin).1),
+            Mode::Tethered => kin,
+            Mode::Free => crate::free_flight::respond(&self.wing, &self.body(), &kin).1,
         }
     }
 
