@@ -11,8 +11,7 @@ use super::finite_amplitude::{product, WeightForm};
 use super::shed_wake::LAGGED_MODES;
 use super::Corrections;
 use crate::lifting_line::{var, Wing};
-use crate::wingbeat::Signal;
-use crate::wingbeat::Wingbeat;
+use crate::wingbeat::{Kinematics, Signal, Wingbeat};
 
 /// The cycle means of one wing [ρSv², ρSv³].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -25,6 +24,23 @@ pub struct Means {
     pub power: f64,
     /// Thrust of the same wing gliding at the mean angles, T_glide [ρSv²].
     pub glide_thrust: f64,
+}
+
+/// The tethered wingbeat at one flap amplitude Φ, to share between the
+/// evaluations at that Φ: the weight cos ϕ(t) (it depends on Φ and ϕ̄
+/// alone), the kinematics at ᾱ_g0 = 0, the lift's cubic in ᾱ_g0 and the
+/// parts of the third-order angle terms that do not depend on ᾱ_g0.
+#[derive(Debug, Clone, Copy)]
+pub struct Amplitude {
+    phi: f64,
+    weight: WeightForm,
+    kin: Kinematics,
+    lift: [f64; 4],
+    /// g1 + ϕ' and g1² (g1 the twist gradient).
+    g1_rate: Signal,
+    g11: Signal,
+    /// The y³ term −g1³/6 − g1²·ϕ'/2.
+    cubic: Signal,
 }
 
 /// The tethered standard wingbeat at one frequency, on one wing.
@@ -92,7 +108,7 @@ impl Tethered {
         self.lift_with(&kin, &WeightForm::of(&self.core.weight(&kin.flap_angle)))
     }
 
-    fn lift_with(&self, kin: &crate::wingbeat::Kinematics, w: &WeightForm) -> f64 {
+    fn lift_with(&self, kin: &Kinematics, w: &WeightForm) -> f64 {
         self.core
             .lift(&kin.load_signals(), w, self.core.extra(kin).as_ref())
     }
@@ -102,30 +118,45 @@ impl Tethered {
     /// `guess` [rad] (the lift is linear in ᾱ_g0 but for the third-order
     /// angle terms, so two steps are exact without them).
     pub fn root_angle(&self, lift: f64, phi: f64, guess: f64) -> f64 {
-        self.root_angle_with(lift, phi, guess, &self.weight(phi))
+        self.root_angle_with(lift, guess, &self.amplitude(phi))
     }
 
-    /// The weight cos ϕ(t) at flap amplitude Φ [rad] (it depends on Φ and
-    /// ϕ̄ alone), to share between evaluations at one Φ.
-    pub fn weight(&self, phi: f64) -> WeightForm {
-        WeightForm::of(&self.core.weight(&self.beat(0.0, phi).flap_angle))
+    /// The set-up at flap amplitude Φ [rad], to share between evaluations
+    /// at one Φ.
+    pub fn amplitude(&self, phi: f64) -> Amplitude {
+        let kin = self.beat(0.0, phi);
+        let weight = WeightForm::of(&self.core.weight(&kin.flap_angle));
+        let (g1, rate) = (kin.twist_gradient, kin.flap_rate);
+        let g11 = product(&g1, &g1);
+        let cubic = product(&g11, &g1).combine(-1.0 / 6.0, &product(&g11, &rate), -0.5);
+        Amplitude {
+            phi,
+            weight,
+            kin,
+            lift: self.lift_cubic(&kin, &g11, &cubic, &weight),
+            g1_rate: g1.combine(1.0, &rate, 1.0),
+            g11,
+            cubic,
+        }
     }
 
     /// The mean lift at Φ as the cubic ℓ0 + ℓ1·a + ℓ2·a² + ℓ3·a³ in the
     /// root angle a (exact: α0 = a enters the linear drive once and the
     /// third-order angle terms of `finite_amplitude` as −a³/6, −a²·α1/2 and
-    /// a·(−g1²/2 − g1·ϕ'), with g1 the twist gradient and α1 = g1 + ϕ').
-    fn lift_cubic(&self, phi: f64, w: &WeightForm) -> [f64; 4] {
-        let kin = self.beat(0.0, phi);
+    /// a·(−g1²/2 − g1·ϕ'), with g1 the twist gradient and α1 = g1 + ϕ'),
+    /// for the kinematics `kin` at a = 0, with g1² and the y³ term `cubic`.
+    fn lift_cubic(
+        &self,
+        kin: &Kinematics,
+        g11: &Signal,
+        cubic: &Signal,
+        w: &WeightForm,
+    ) -> [f64; 4] {
         let (g1, rate) = (kin.twist_gradient, kin.flap_rate);
         let alpha1 = kin.alpha1();
         let zero = Signal::default();
         let (q, r) = if self.finite_amplitude {
-            let g11 = product(&g1, &g1);
-            (
-                g11.combine(-0.5, &product(&g1, &rate), -1.0),
-                product(&g11, &g1).combine(-1.0 / 6.0, &product(&g11, &rate), -0.5),
-            )
+            (g11.combine(-0.5, &product(&g1, &rate), -1.0), *cubic)
         } else {
             (zero, zero)
         };
@@ -146,11 +177,37 @@ impl Tethered {
         d.map(|x| self.core.lift_of_drives(&x, w))
     }
 
-    /// [`Tethered::root_angle`] with the weight of this Φ: Newton's method
-    /// on [`Tethered::lift_cubic`] from `guess`, the secant on the full lift
-    /// if that fails.
-    pub fn root_angle_with(&self, lift: f64, phi: f64, guess: f64, w: &WeightForm) -> f64 {
-        let l = self.lift_cubic(phi, w);
+    /// The kinematics at root angle a of the set-up `amp`.
+    fn kin_at(a: f64, amp: &Amplitude) -> Kinematics {
+        Kinematics {
+            root_twist: Signal::constant(a),
+            ..amp.kin
+        }
+    }
+
+    /// `finite_amplitude::exact_angle_terms` at root angle a (the same
+    /// numbers: with g0 = a constant, each product with it is a scaling),
+    /// or None without the finite-amplitude correction.
+    fn extra_at(&self, a: f64, amp: &Amplitude) -> Option<[Signal; 4]> {
+        self.finite_amplitude.then(|| {
+            let zero = Signal::default();
+            let scaled = |x: &Signal, c: f64| x.combine(c, &zero, 0.0);
+            let rate = amp.kin.flap_rate;
+            let g01 = scaled(&amp.kin.twist_gradient, a);
+            [
+                Signal::constant(a * a * a).combine(-1.0 / 6.0, &zero, 0.0),
+                scaled(&amp.g1_rate, a * a).combine(-0.5, &zero, 0.0),
+                scaled(&amp.g11, a).combine(-0.5, &product(&g01, &rate), -1.0),
+                amp.cubic,
+            ]
+        })
+    }
+
+    /// [`Tethered::root_angle`] with the set-up of this Φ: Newton's method
+    /// on the lift's cubic in ᾱ_g0 from `guess`, the secant on the full
+    /// lift if that fails.
+    pub fn root_angle_with(&self, lift: f64, guess: f64, amp: &Amplitude) -> f64 {
+        let l = amp.lift;
         let mut x = guess;
         for _ in 0..ROOT_STEPS {
             let f = l[0] + x * (l[1] + x * (l[2] + x * l[3])) - lift;
@@ -164,12 +221,12 @@ impl Tethered {
                 return x;
             }
         }
-        self.root_angle_secant(lift, phi, guess, w)
+        self.root_angle_secant(lift, guess, amp)
     }
 
     /// The secant method on the full lift (the fallback).
-    fn root_angle_secant(&self, lift: f64, phi: f64, guess: f64, w: &WeightForm) -> f64 {
-        let at = |a: f64| self.lift_with(&self.beat(a, phi), w) - lift;
+    fn root_angle_secant(&self, lift: f64, guess: f64, amp: &Amplitude) -> f64 {
+        let at = |a: f64| self.lift_with(&Self::kin_at(a, amp), &amp.weight) - lift;
         let (mut x0, mut x1) = (guess, guess * (1.0 + 1e-3) + 1e-6);
         let mut f0 = at(x0);
         for _ in 0..ROOT_STEPS {
@@ -191,16 +248,17 @@ impl Tethered {
     /// The cycle means at mean root angle a = ᾱ_g0 [rad] and flap
     /// amplitude Φ [rad].
     pub fn means(&self, a: f64, phi: f64) -> Means {
-        self.means_with(a, phi, &self.weight(phi))
+        self.means_with(a, &self.amplitude(phi))
     }
 
-    /// [`Tethered::means`] with the weight of this Φ.
-    pub fn means_with(&self, a: f64, phi: f64, w: &WeightForm) -> Means {
-        let kin = self.beat(a, phi);
-        let u = kin.load_signals();
-        let p = self.core.parts(&u, w, self.core.extra(&kin).as_ref());
+    /// [`Tethered::means`] with the set-up of this Φ.
+    pub fn means_with(&self, a: f64, amp: &Amplitude) -> Means {
+        let u = Self::kin_at(a, amp).load_signals();
+        let p = self
+            .core
+            .parts(&u, &amp.weight, self.extra_at(a, amp).as_ref());
         // ⟨ϕ'·α1⟩ = (1 − κ)q²/2 of the quasi-steady power form.
-        let q = phi * self.omega;
+        let q = amp.phi * self.omega;
         let power = self.power_qs * (1.0 - self.twist_ratio) * q * q + p.power_change;
         let (d00, d01, d11) = self.induced;
         let b = self.mean_twist_gradient;

@@ -127,10 +127,10 @@ impl Flight {
         }
         let guess = std::cell::Cell::new(alpha0);
         let at = |phi: f64| {
-            let w = ev.weight(phi);
-            let a = ev.root_angle_with(lift, phi, guess.get(), &w);
+            let amp = ev.amplitude(phi);
+            let a = ev.root_angle_with(lift, guess.get(), &amp);
             guess.set(a);
-            let m = ev.means_with(a, phi, &w);
+            let m = ev.means_with(a, &amp);
             (a, m, m.thrust - thrust)
         };
         // The secant from the quasi-steady estimate (a few steps where the
