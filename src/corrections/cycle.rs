@@ -111,7 +111,7 @@ impl Core {
         let k0 = shed_wake::root_reduced_frequency(omega, wing.aspect_ratio());
         let lag = c
             .shed_wake
-            .then(|| [1.0, 2.0].map(|j| shed_wake::lag_matrix(ae, j * k0)));
+            .then(|| shed_wake::lag_matrices(ae, [1.0, 2.0].map(|j| j * k0)));
         let d = &wing.forms().induced_drag.0;
         let mut modes = [(0.0, 0.0, 0.0, [0.0; 4]); LAGGED_MODES];
         for (m, mode) in modes.iter_mut().enumerate() {
@@ -184,8 +184,23 @@ impl Core {
     /// The mean lift [ρSv²] of the mode drives `drive`: (A/2)·π·⟨a_1·w⟩
     /// (linear in the drives).
     pub(super) fn lift_of_drives(&self, drive: &[Signal; LAGGED_MODES], w: &impl Triple) -> f64 {
-        let a = self.response(drive);
-        self.half_a * PI * w.mean(&a[0])
+        self.half_a * PI * w.mean(&self.response_first(drive))
+    }
+
+    /// The first mode's a_1 of [`Core::response`] alone (the same numbers).
+    fn response_first(&self, drive: &[Signal; LAGGED_MODES]) -> Signal {
+        let mut a = drive[0].combine(self.modes[0].0, &drive[0], 0.0);
+        if let Some(k) = &self.lag {
+            for (j, kj) in k.iter().enumerate() {
+                let mut z = Complex::default();
+                for (n, d) in drive.iter().enumerate() {
+                    z = z + kj[0][n] * Complex::new(d.cos[j], -d.sin[j]);
+                }
+                a.cos[j] = z.re;
+                a.sin[j] = -z.im;
+            }
+        }
+        a
     }
 
     /// c_n and the shapes of y⁰…y³ of mode m.

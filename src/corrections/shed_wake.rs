@@ -67,33 +67,52 @@ pub fn lag_matrix(series_aspect: f64, k0: f64) -> [[Complex; LAGGED_MODES]; LAGG
     lag_matrix_with(series_aspect, k0, SPAN_POINTS)
 }
 
-fn lag_matrix_with(
+/// A complex LAGGED_MODES × LAGGED_MODES matrix.
+type Matrix = [[Complex; LAGGED_MODES]; LAGGED_MODES];
+
+/// [`lag_matrix`] at each of the root reduced frequencies `k0s` (the same
+/// matrices, the modes' sines shared).
+pub fn lag_matrices<const J: usize>(series_aspect: f64, k0s: [f64; J]) -> [Matrix; J] {
+    lag_matrices_with(series_aspect, k0s, SPAN_POINTS)
+}
+
+fn lag_matrix_with(series_aspect: f64, k0: f64, points: usize) -> Matrix {
+    let [k] = lag_matrices_with(series_aspect, [k0], points);
+    k
+}
+
+fn lag_matrices_with<const J: usize>(
     series_aspect: f64,
-    k0: f64,
+    k0s: [f64; J],
     points: usize,
-) -> [[Complex; LAGGED_MODES]; LAGGED_MODES] {
-    let mut g = [[Complex::default(); LAGGED_MODES]; LAGGED_MODES];
+) -> [Matrix; J] {
+    let mut gs = [[[Complex::default(); LAGGED_MODES]; LAGGED_MODES]; J];
     let h = 0.5 * PI / points as f64;
     for i in 0..points {
         let theta = (i as f64 + 0.5) * h;
-        let inv = Complex::real(1.0) / theodorsen(k0 * theta.sin());
+        let sin = theta.sin();
         let modes: [f64; LAGGED_MODES] =
             std::array::from_fn(|n| ((2 * n + 1) as f64 * theta).sin());
-        for (row, &sm) in g.iter_mut().zip(&modes) {
-            for (x, &sn) in row.iter_mut().zip(&modes) {
-                // (2/π)·2·∫₀^{π/2} (the odd modes' products are symmetric).
-                *x = *x + inv.scale(4.0 / PI * h * sm * sn);
+        for (g, &k0) in gs.iter_mut().zip(&k0s) {
+            let inv = Complex::real(1.0) / theodorsen(k0 * sin);
+            for (row, &sm) in g.iter_mut().zip(&modes) {
+                for (x, &sn) in row.iter_mut().zip(&modes) {
+                    // (2/π)·2·∫₀^{π/2} (the odd modes' products are symmetric).
+                    *x = *x + inv.scale(4.0 / PI * h * sm * sn);
+                }
             }
         }
     }
-    let mut mat = [[Complex::default(); LAGGED_MODES]; LAGGED_MODES];
-    for m in 0..LAGGED_MODES {
-        for n in 0..LAGGED_MODES {
-            mat[m][n] = g[m][n].scale(0.5 * series_aspect);
+    gs.map(|g| {
+        let mut mat = [[Complex::default(); LAGGED_MODES]; LAGGED_MODES];
+        for m in 0..LAGGED_MODES {
+            for n in 0..LAGGED_MODES {
+                mat[m][n] = g[m][n].scale(0.5 * series_aspect);
+            }
+            mat[m][m] = mat[m][m] + Complex::real((2 * m + 1) as f64);
         }
-        mat[m][m] = mat[m][m] + Complex::real((2 * m + 1) as f64);
-    }
-    invert(mat)
+        invert(mat)
+    })
 }
 
 /// The inverse of a complex matrix by Gauss–Jordan elimination with
