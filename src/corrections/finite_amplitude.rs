@@ -339,7 +339,12 @@ fn jacobi_anger(mean: f64, a: f64, b: f64) -> Weight {
             -2.0 * sp * if ((n - 1) / 2) % 2 == 0 { 1.0 } else { -1.0 }
         } * bessel_j(n as u32, r);
         // cos n(ωt − θ) = cos nθ cos nωt + sin nθ sin nωt.
-        let (s, c) = (n as f64 * theta).sin_cos();
+        // (At θ = ±0 exactly what sin_cos gives, without the call.)
+        let (s, c) = if theta == 0.0 {
+            (n as f64 * theta, 1.0)
+        } else {
+            (n as f64 * theta).sin_cos()
+        };
         w.cos[n - 1] = coef * c;
         w.sin[n - 1] = coef * s;
     }
