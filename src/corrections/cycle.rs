@@ -311,24 +311,36 @@ impl Setup {
     /// [`analyse_corrected`] of `kin`, whose frequency must be this
     /// set-up's, on the wing it was built for.
     pub fn analyse(&self, wing: &Wing, kin: &Kinematics) -> Cycle {
-        analyse_with(wing, kin, self.corrections, &self.core)
+        self.analyse_weighted(wing, kin, &self.weight(&kin.flap_angle))
+    }
+
+    /// The weight cos ϕ(t) of the flap signal `flap` (or 1 without the
+    /// finite-amplitude correction), to share between analyses of
+    /// kinematics with that flap signal.
+    pub fn weight(&self, flap: &Signal) -> Weight {
+        self.core.weight(flap)
+    }
+
+    /// [`Setup::analyse`] with `w` = [`Setup::weight`] of `kin`'s flap
+    /// angle.
+    pub fn analyse_weighted(&self, wing: &Wing, kin: &Kinematics, w: &Weight) -> Cycle {
+        analyse_with(wing, kin, self.corrections, &self.core, w)
     }
 
     /// The mean lift of [`Setup::analyse`] alone [ρSv²] (the same number,
-    /// without the rest of the cycle).
-    pub fn lift(&self, kin: &Kinematics) -> f64 {
-        let w = self.core.weight(&kin.flap_angle);
+    /// without the rest of the cycle), with `w` as in
+    /// [`Setup::analyse_weighted`].
+    pub fn lift_weighted(&self, kin: &Kinematics, w: &Weight) -> f64 {
         self.core
-            .lift(&kin.load_signals(), &w, self.core.extra(kin).as_ref())
+            .lift(&kin.load_signals(), w, self.core.extra(kin).as_ref())
     }
 }
 
-fn analyse_with(wing: &Wing, kin: &Kinematics, c: Corrections, core: &Core) -> Cycle {
+fn analyse_with(wing: &Wing, kin: &Kinematics, c: Corrections, core: &Core, w: &Weight) -> Cycle {
     let mut cycle = wingbeat::analyse(wing, kin);
     let u = kin.load_signals();
-    let w = core.weight(&kin.flap_angle);
     let extra = core.extra(kin);
-    let p = core.parts(&u, &w, extra.as_ref());
+    let p = core.parts(&u, w, extra.as_ref());
     let mean = &mut cycle.mean;
     mean.lift = p.lift;
     mean.power += p.power_change;

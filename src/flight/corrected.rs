@@ -54,15 +54,26 @@ impl Flight {
         // At fixed Φ the mean lift is exactly linear in ᾱ_g0 (α0 enters the
         // load vector linearly and the weight cos ϕ does not depend on it):
         // two cycles give the ᾱ_g0 of the required lift, a third its thrust.
-        let lift_at = |a: f64, phi: f64| match &setup {
-            Some(s) => s.lift(&self.flown(omega, a, phi)),
-            None => cycle(a, phi).mean.lift,
-        };
+        // The two lifts by the lift alone, and one weight cos ϕ(t) for the
+        // three cycles (the flap signal does not depend on ᾱ_g0).
         let at = |phi: f64| -> (f64, wingbeat::Cycle) {
-            let l0 = lift_at(alpha0, phi);
-            let l1 = lift_at(alpha0 + 1.0, phi);
-            let a0 = alpha0 + (lift - l0) / (l1 - l0);
-            (a0, cycle(a0, phi))
+            let kin = |a: f64| self.flown(omega, a, phi);
+            match &setup {
+                Some(s) => {
+                    let k0 = kin(alpha0);
+                    let w = s.weight(&k0.flap_angle);
+                    let l0 = s.lift_weighted(&k0, &w);
+                    let l1 = s.lift_weighted(&kin(alpha0 + 1.0), &w);
+                    let a0 = alpha0 + (lift - l0) / (l1 - l0);
+                    (a0, s.analyse_weighted(&self.wing, &kin(a0), &w))
+                }
+                None => {
+                    let l0 = cycle(alpha0, phi).mean.lift;
+                    let l1 = cycle(alpha0 + 1.0, phi).mean.lift;
+                    let a0 = alpha0 + (lift - l0) / (l1 - l0);
+                    (a0, cycle(a0, phi))
+                }
+            }
         };
         // Secant on Φ from the quadratic fit's root (the thrust residual is
         // smooth and monotonic there); converged when the step is below
