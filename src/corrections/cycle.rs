@@ -29,7 +29,7 @@
 
 use std::f64::consts::PI;
 
-use super::finite_amplitude::{self, Weight};
+use super::finite_amplitude::{self, Weight, WeightForm};
 use super::shed_wake::{self, LAGGED_MODES};
 use super::{Complex, Corrections};
 use crate::lifting_line::{var, Wing};
@@ -66,6 +66,43 @@ pub(super) struct Parts {
     pub(super) drag: f64,
 }
 
+/// The triple means ⟨x·y·w⟩ of a weight w: by the sum over harmonic
+/// triples ([`Weight`], the general cycle analysis, whose arithmetic the
+/// free trims' golden files pin down) or by its bilinear form
+/// ([`WeightForm`], the tethered trims' fast path; the same means to
+/// rounding).
+pub(super) trait Triple {
+    /// ⟨x·y·w⟩.
+    fn mean_product(&self, x: &Signal, y: &Signal) -> f64;
+    /// ⟨x·w⟩.
+    fn mean(&self, x: &Signal) -> f64 {
+        self.mean_product(x, &Signal::constant(1.0))
+    }
+    /// ⟨a·d·w⟩ and ⟨a·a·w⟩.
+    fn pair(&self, a: &Signal, d: &Signal) -> (f64, f64) {
+        (self.mean_product(a, d), self.mean_product(a, a))
+    }
+}
+
+impl Triple for Weight {
+    fn mean_product(&self, x: &Signal, y: &Signal) -> f64 {
+        Weight::mean_product(self, x, y)
+    }
+}
+
+impl Triple for WeightForm {
+    fn mean_product(&self, x: &Signal, y: &Signal) -> f64 {
+        WeightForm::mean_product(self, x, y)
+    }
+    fn mean(&self, x: &Signal) -> f64 {
+        WeightForm::mean(self, x)
+    }
+    fn pair(&self, a: &Signal, d: &Signal) -> (f64, f64) {
+        let ma = self.apply(a);
+        (WeightForm::mean_with(d, &ma), WeightForm::mean_with(a, &ma))
+    }
+}
+
 impl Core {
     /// For the wing `wing` at frequency ω [-] with corrections `c`.
     pub(super) fn new(wing: &Wing, omega: f64, c: Corrections) -> Core {
@@ -74,7 +111,7 @@ impl Core {
         let k0 = shed_wake::root_reduced_frequency(omega, wing.aspect_ratio());
         let lag = c
             .shed_wake
-            .then(|| [1.0, 2.0].map(|j| shed_wake::lag_matrix(ae, j * k0)));
+            .then(|| shed_wake::lag_matrices(ae, [1.0, 2.0].map(|j| j * k0)));
         let d = &wing.forms().induced_drag.0;
         let mut modes = [(0.0, 0.0, 0.0, [0.0; 4]); LAGGED_MODES];
         for (m, mode) in modes.iter_mut().enumerate() {
@@ -146,9 +183,24 @@ impl Core {
 
     /// The mean lift [ρSv²] of the mode drives `drive`: (A/2)·π·⟨a_1·w⟩
     /// (linear in the drives).
-    pub(super) fn lift_of_drives(&self, drive: &[Signal; LAGGED_MODES], w: &Weight) -> f64 {
-        let a = self.response(drive);
-        self.half_a * PI * w.mean_product(&a[0], &Signal::constant(1.0))
+    pub(super) fn lift_of_drives(&self, drive: &[Signal; LAGGED_MODES], w: &impl Triple) -> f64 {
+        self.half_a * PI * w.mean(&self.response_first(drive))
+    }
+
+    /// The first mode's a_1 of [`Core::response`] alone (the same numbers).
+    fn response_first(&self, drive: &[Signal; LAGGED_MODES]) -> Signal {
+        let mut a = drive[0].combine(self.modes[0].0, &drive[0], 0.0);
+        if let Some(k) = &self.lag {
+            for (j, kj) in k.iter().enumerate() {
+                let mut z = Complex::default();
+                for (n, d) in drive.iter().enumerate() {
+                    z = z + kj[0][n] * Complex::new(d.cos[j], -d.sin[j]);
+                }
+                a.cos[j] = z.re;
+                a.sin[j] = -z.im;
+            }
+        }
+        a
     }
 
     /// c_n and the shapes of y⁰…y³ of mode m.
@@ -160,7 +212,7 @@ impl Core {
     pub(super) fn lift(
         &self,
         u: &[Signal; var::LEN],
-        w: &Weight,
+        w: &impl Triple,
         extra: Option<&[Signal; 4]>,
     ) -> f64 {
         let (_, drive) = self.drives(u, extra);
@@ -172,7 +224,7 @@ impl Core {
     pub(super) fn parts(
         &self,
         u: &[Signal; var::LEN],
-        w: &Weight,
+        w: &impl Triple,
         extra: Option<&[Signal; 4]>,
     ) -> Parts {
         use var::*;
@@ -184,7 +236,6 @@ impl Core {
             }
         }
         let changed = self.lag.is_some() || extra.is_some();
-        let one = Signal::constant(1.0);
         let (mut lift, mut power_change) = (0.0, 0.0);
         let (linears, drives) = self.drives(u, extra);
         let response = self.response(&drives);
@@ -193,7 +244,7 @@ impl Core {
             let (an, _, i1n, _) = self.modes[m];
             let (linear, drive, a) = (linears[m], drives[m], response[m]);
             if m == 0 {
-                lift = self.half_a * PI * w.mean_product(&a, &one);
+                lift = self.half_a * PI * w.mean(&a);
             }
             if changed {
                 let qs_linear = linear.combine(an, &linear, 0.0);
@@ -202,11 +253,10 @@ impl Core {
                 power_change += self.half_a
                     * (-4.0 * i1n * u[FLAP_RATE].mean_product(&change)
                         - delta_n1 * PI * u[HEAVE_RATE].mean_product(&change));
+                let (ad, aa) = w.pair(&a, &drive);
                 drag += self.half_a
                     * PI
-                    * (w.mean_product(&a, &drive)
-                        - 0.5 * self.ae * w.mean_product(&a, &a)
-                        - n as f64 * w.mean_product(&qs_linear, &qs_linear));
+                    * (ad - 0.5 * self.ae * aa - n as f64 * w.mean_product(&qs_linear, &qs_linear));
             }
         }
         Parts {
@@ -237,12 +287,60 @@ impl Core {
 /// Analyse one cycle with the corrections `c`, on `wing` (which carries
 /// the finite-chord correction when it was built with it).
 pub fn analyse_corrected(wing: &Wing, kin: &Kinematics, c: Corrections) -> Cycle {
+    Setup::new(wing, kin.omega, c).analyse(wing, kin)
+}
+
+/// The frequency-dependent set-up of [`analyse_corrected`] (the lag
+/// matrices and the mode factors), to share between analyses at one
+/// frequency.
+#[derive(Debug, Clone)]
+pub struct Setup {
+    core: Core,
+    corrections: Corrections,
+}
+
+impl Setup {
+    /// For the wing `wing` at frequency ω [-] with corrections `c`.
+    pub fn new(wing: &Wing, omega: f64, c: Corrections) -> Setup {
+        Setup {
+            core: Core::new(wing, omega, c),
+            corrections: c,
+        }
+    }
+
+    /// [`analyse_corrected`] of `kin`, whose frequency must be this
+    /// set-up's, on the wing it was built for.
+    pub fn analyse(&self, wing: &Wing, kin: &Kinematics) -> Cycle {
+        self.analyse_weighted(wing, kin, &self.weight(&kin.flap_angle))
+    }
+
+    /// The weight cos ϕ(t) of the flap signal `flap` (or 1 without the
+    /// finite-amplitude correction), to share between analyses of
+    /// kinematics with that flap signal.
+    pub fn weight(&self, flap: &Signal) -> Weight {
+        self.core.weight(flap)
+    }
+
+    /// [`Setup::analyse`] with `w` = [`Setup::weight`] of `kin`'s flap
+    /// angle.
+    pub fn analyse_weighted(&self, wing: &Wing, kin: &Kinematics, w: &Weight) -> Cycle {
+        analyse_with(wing, kin, self.corrections, &self.core, w)
+    }
+
+    /// The mean lift of [`Setup::analyse`] alone [ρSv²] (the same number,
+    /// without the rest of the cycle), with `w` as in
+    /// [`Setup::analyse_weighted`].
+    pub fn lift_weighted(&self, kin: &Kinematics, w: &Weight) -> f64 {
+        self.core
+            .lift(&kin.load_signals(), w, self.core.extra(kin).as_ref())
+    }
+}
+
+fn analyse_with(wing: &Wing, kin: &Kinematics, c: Corrections, core: &Core, w: &Weight) -> Cycle {
     let mut cycle = wingbeat::analyse(wing, kin);
     let u = kin.load_signals();
-    let core = Core::new(wing, kin.omega, c);
-    let w = core.weight(&kin.flap_angle);
     let extra = core.extra(kin);
-    let p = core.parts(&u, &w, extra.as_ref());
+    let p = core.parts(&u, w, extra.as_ref());
     let mean = &mut cycle.mean;
     mean.lift = p.lift;
     mean.power += p.power_change;

@@ -89,35 +89,127 @@ impl Weight {
     /// Exact cycle mean of x(t)·y(t)·w(t) for signals of two harmonics:
     /// Σ over harmonic triples j + l + m = 0 of the complex amplitudes.
     pub fn mean_product(&self, x: &Signal, y: &Signal) -> f64 {
-        // Complex amplitude of harmonic j ≥ 0 (negative j: conjugate):
-        // X_0 = mean, X_j = (c_j − i s_j)/2.
-        fn amp(mean: f64, c: &[f64], s: &[f64], j: i32) -> (f64, f64) {
-            let k = j.unsigned_abs() as usize;
-            if k == 0 {
-                return (mean, 0.0);
-            }
-            if k > c.len() {
-                return (0.0, 0.0);
-            }
-            let sign = if j > 0 { -1.0 } else { 1.0 };
-            (0.5 * c[k - 1], sign * 0.5 * s[k - 1])
-        }
-        let h = HARMONICS as i32;
+        let (xa, ya, wa) = (amplitudes(x), amplitudes(y), self.amplitudes());
+        let h = HARMONICS;
         let mut m = 0.0;
-        for j in -h..=h {
-            let (xr, xi) = amp(x.mean, &x.cos, &x.sin, j);
+        for (j, &(xr, xi)) in xa.iter().enumerate() {
             if xr == 0.0 && xi == 0.0 {
                 continue;
             }
-            for l in -h..=h {
-                let (yr, yi) = amp(y.mean, &y.cos, &y.sin, l);
-                let (wr, wi) = amp(self.mean, &self.cos, &self.sin, -(j + l));
+            for (l, &(yr, yi)) in ya.iter().enumerate() {
+                // W_{−(j+l)}, at index −(j + l) + 2h of the offset indices.
+                let (wr, wi) = wa[4 * h - j - l];
                 let (pr, pi) = (xr * yr - xi * yi, xr * yi + xi * yr);
                 m += pr * wr - pi * wi;
             }
         }
         m
     }
+
+    /// The complex amplitudes W_k, k = −4…4, at index k + 4 (as
+    /// [`amplitudes`]).
+    fn amplitudes(&self) -> [(f64, f64); 2 * WEIGHT_HARMONICS + 1] {
+        let mut a = [(0.0, 0.0); 2 * WEIGHT_HARMONICS + 1];
+        a[WEIGHT_HARMONICS] = (self.mean, 0.0);
+        for k in 1..=WEIGHT_HARMONICS {
+            let (c, s) = (0.5 * self.cos[k - 1], 0.5 * self.sin[k - 1]);
+            a[WEIGHT_HARMONICS + k] = (c, -s);
+            a[WEIGHT_HARMONICS - k] = (c, s);
+        }
+        a
+    }
+}
+
+/// Coefficients of a signal in the basis 1, cos ωt, sin ωt, cos 2ωt,
+/// sin 2ωt.
+const BASIS: usize = 2 * HARMONICS + 1;
+
+fn coefficients(x: &Signal) -> [f64; BASIS] {
+    [x.mean, x.cos[0], x.sin[0], x.cos[1], x.sin[1]]
+}
+
+/// The weight's triple means as a bilinear form over the coefficients of
+/// two signals (the basis 1, cos ωt, sin ωt, cos 2ωt, sin 2ωt):
+/// ⟨x·y·w⟩ = xᵀ M y with M_pq = ⟨b_p·b_q·w⟩, symmetric. The same means as
+/// [`Weight::mean_product`] (to rounding), at a fifth of the cost when one
+/// weight serves many products.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WeightForm([[f64; BASIS]; BASIS]);
+
+impl WeightForm {
+    /// The form of `w`: with C_k = ⟨cos kωt·w⟩ and S_k = ⟨sin kωt·w⟩
+    /// (S_{−k} = −S_k), ⟨cos j·cos l·w⟩ = ½(C_{j−l} + C_{j+l}),
+    /// ⟨sin j·sin l·w⟩ = ½(C_{j−l} − C_{j+l}) and ⟨sin j·cos l·w⟩ =
+    /// ½(S_{j+l} + S_{j−l}).
+    pub fn of(w: &Weight) -> WeightForm {
+        let c = |k: i32| match k.unsigned_abs() as usize {
+            0 => w.mean,
+            k => 0.5 * w.cos[k - 1],
+        };
+        let s = |k: i32| match k {
+            0 => 0.0,
+            k if k > 0 => 0.5 * w.sin[k as usize - 1],
+            k => -0.5 * w.sin[(-k) as usize - 1],
+        };
+        // Basis element p: (harmonic, is sine).
+        let kind = |p: usize| ((p as i32 + 1) / 2, p > 0 && p % 2 == 0);
+        let mut m = [[0.0; BASIS]; BASIS];
+        for (p, row) in m.iter_mut().enumerate() {
+            for (q, x) in row.iter_mut().enumerate() {
+                let ((j, sj), (l, sl)) = (kind(p), kind(q));
+                *x = match (j, l, sj, sl) {
+                    (0, 0, _, _) => c(0),
+                    (0, l, _, false) => c(l),
+                    (0, l, _, true) => s(l),
+                    (j, 0, false, _) => c(j),
+                    (j, 0, true, _) => s(j),
+                    (j, l, false, false) => 0.5 * (c(j - l) + c(j + l)),
+                    (j, l, true, true) => 0.5 * (c(j - l) - c(j + l)),
+                    (j, l, true, false) => 0.5 * (s(j + l) + s(j - l)),
+                    (j, l, false, true) => 0.5 * (s(l + j) + s(l - j)),
+                };
+            }
+        }
+        WeightForm(m)
+    }
+
+    /// M·y: the triple means ⟨b_p·y·w⟩ for each basis element b_p.
+    pub fn apply(&self, y: &Signal) -> [f64; BASIS] {
+        let y = coefficients(y);
+        self.0.map(|row| dot(&row, &y))
+    }
+
+    /// ⟨x·y·w⟩ given M·y from [`WeightForm::apply`].
+    pub fn mean_with(x: &Signal, my: &[f64; BASIS]) -> f64 {
+        dot(&coefficients(x), my)
+    }
+
+    /// ⟨x·y·w⟩.
+    pub fn mean_product(&self, x: &Signal, y: &Signal) -> f64 {
+        WeightForm::mean_with(x, &self.apply(y))
+    }
+
+    /// ⟨x·w⟩.
+    pub fn mean(&self, x: &Signal) -> f64 {
+        dot(&coefficients(x), &self.0[0])
+    }
+}
+
+fn dot(a: &[f64; BASIS], b: &[f64; BASIS]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// The complex amplitudes X_j of a signal, j = −2…2, at index j + 2:
+/// X_0 = mean, X_j = (c_j − i s_j)/2 and X_{−j} its conjugate.
+fn amplitudes(x: &Signal) -> [(f64, f64); 2 * HARMONICS + 1] {
+    let mut a = [(0.0, 0.0); 2 * HARMONICS + 1];
+    a[HARMONICS] = (x.mean, 0.0);
+    for k in 1..=HARMONICS {
+        let (c, s) = (0.5 * x.cos[k - 1], 0.5 * x.sin[k - 1]);
+        a[HARMONICS + k] = (c, -s);
+        a[HARMONICS - k] = (c, s);
+    }
+    a
 }
 
 /// The product of two signals, truncated to [`HARMONICS`] harmonics: exact
@@ -128,26 +220,16 @@ impl Weight {
 /// with a second harmonic).
 pub fn product(x: &Signal, y: &Signal) -> Signal {
     // Complex amplitudes X_j (j = −2..2) as in Weight::mean_product.
-    let amp = |s: &Signal, j: i32| -> (f64, f64) {
-        let k = j.unsigned_abs() as usize;
-        if k == 0 {
-            return (s.mean, 0.0);
-        }
-        let sign = if j > 0 { -1.0 } else { 1.0 };
-        (0.5 * s.cos[k - 1], sign * 0.5 * s.sin[k - 1])
-    };
-    let h = HARMONICS as i32;
+    let (xa, ya) = (amplitudes(x), amplitudes(y));
+    let h = HARMONICS;
     let mut out = Signal::default();
     for m in 0..=h {
-        // Z_m = Σ_{j + l = m} X_j Y_l.
+        // Z_m = Σ_{j + l = m} X_j Y_l, j from m − h to h (offset indices:
+        // j + h from m to 2h, l + h = m + 2h − (j + h)).
         let (mut zr, mut zi) = (0.0, 0.0);
-        for j in -h..=h {
-            let l = m - j;
-            if l.abs() > h {
-                continue;
-            }
-            let (xr, xi) = amp(x, j);
-            let (yr, yi) = amp(y, l);
+        for j in m..=2 * h {
+            let (xr, xi) = xa[j];
+            let (yr, yi) = ya[m + 2 * h - j];
             zr += xr * yr - xi * yi;
             zi += xr * yi + xi * yr;
         }
@@ -155,8 +237,8 @@ pub fn product(x: &Signal, y: &Signal) -> Signal {
             out.mean = zr;
         } else {
             // Z_m = (c − i s)/2.
-            out.cos[m as usize - 1] = 2.0 * zr;
-            out.sin[m as usize - 1] = -2.0 * zi;
+            out.cos[m - 1] = 2.0 * zr;
+            out.sin[m - 1] = -2.0 * zi;
         }
     }
     out
@@ -257,7 +339,12 @@ fn jacobi_anger(mean: f64, a: f64, b: f64) -> Weight {
             -2.0 * sp * if ((n - 1) / 2) % 2 == 0 { 1.0 } else { -1.0 }
         } * bessel_j(n as u32, r);
         // cos n(ωt − θ) = cos nθ cos nωt + sin nθ sin nωt.
-        let (s, c) = (n as f64 * theta).sin_cos();
+        // (At θ = ±0 exactly what sin_cos gives, without the call.)
+        let (s, c) = if theta == 0.0 {
+            (n as f64 * theta, 1.0)
+        } else {
+            (n as f64 * theta).sin_cos()
+        };
         w.cos[n - 1] = coef * c;
         w.sin[n - 1] = coef * s;
     }
@@ -344,6 +431,40 @@ mod tests {
         };
         let w = Weight::cos_of(&flap);
         assert!((w.mean_product(&y, &y) - brute(&y, &y, &flap)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn weight_form_gives_the_triple_means() {
+        // The bilinear form against the sum over harmonic triples, to
+        // rounding, for weights with and without second harmonics.
+        let x = Signal {
+            mean: 0.3,
+            cos: [0.2, 0.05],
+            sin: [-0.1, 0.02],
+        };
+        let y = Signal {
+            mean: -0.1,
+            cos: [0.4, -0.07],
+            sin: [0.3, 0.11],
+        };
+        for flap in [
+            Signal::first(0.1, 0.35, 0.0),
+            Signal::first(-0.2, 0.2, 0.25),
+            Signal {
+                mean: 0.1,
+                cos: [0.3, 0.05],
+                sin: [0.0, 0.02],
+            },
+        ] {
+            let w = Weight::cos_of(&flap);
+            let f = WeightForm::of(&w);
+            for (a, b) in [(&x, &y), (&y, &x), (&x, &x), (&y, &y)] {
+                let d = f.mean_product(a, b) - w.mean_product(a, b);
+                assert!(d.abs() < 1e-15, "{flap:?}: {d}");
+            }
+            let one = Signal::constant(1.0);
+            assert!((f.mean(&x) - w.mean_product(&x, &one)).abs() < 1e-15);
+        }
     }
 
     #[test]
