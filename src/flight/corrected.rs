@@ -61,36 +61,54 @@ impl Flight {
         };
         // Secant on Φ from the quadratic fit's root (the thrust residual is
         // smooth and monotonic there); converged when the step is below
-        // 1e-12·Φ.
+        // 1e-12·Φ. Where it does not converge (or leaves [0, π]), a bracket
+        // and the Illinois method, as in the tethered corrected trim: a
+        // trim that was not solved is never returned.
         let (mut p0, mut p1) = (phi, phi * (1.0 + 1e-3) + 1e-9);
-        let (a, c) = at(p0);
+        let (_, c) = at(p0);
         let mut f0 = c.mean.thrust - thrust;
-        let mut best = (a, p0, c);
         for _ in 0..ITERATIONS {
             let (a, c) = at(p1);
             let f1 = c.mean.thrust - thrust;
-            best = (a, p1, c);
             let step = if f1 == f0 {
                 0.0
             } else {
                 -f1 * (p1 - p0) / (f1 - f0)
             };
-            if step.is_nan() {
-                return Err(NoTrim::NoThrust);
+            if !step.is_finite() {
+                break;
             }
             (p0, f0) = (p1, f1);
             p1 += step;
-            if p1 < 0.0 {
-                return Err(NoTrim::SteeperThanGlide);
-            }
-            if p1 > wingbeat::FLAP_AMPLITUDE_MAX {
-                return Err(NoTrim::Amplitude(p1));
-            }
-            if step.abs() <= 1e-12 * p1.max(1e-3) {
+            if !(0.0..=wingbeat::FLAP_AMPLITUDE_MAX).contains(&p1) {
                 break;
             }
+            if step.abs() <= 1e-12 * p1.max(1e-3) {
+                return Ok((a, p0, c));
+            }
         }
-        Ok(best)
+        let excess = |phi: f64| at(phi).1.mean.thrust - thrust;
+        if excess(0.0) >= 0.0 {
+            return Err(NoTrim::SteeperThanGlide);
+        }
+        let (mut lo, mut hi) = (0.0, phi.max(1e-6));
+        loop {
+            let f = excess(hi);
+            if f.is_nan() {
+                return Err(NoTrim::NoThrust);
+            }
+            if f >= 0.0 {
+                break;
+            }
+            if hi >= wingbeat::FLAP_AMPLITUDE_MAX {
+                return Err(NoTrim::Amplitude(hi));
+            }
+            lo = hi;
+            hi = (1.5 * hi).min(wingbeat::FLAP_AMPLITUDE_MAX);
+        }
+        let phi = crate::solve::root(excess, lo, hi, 1e-13).ok_or(NoTrim::NoThrust)?;
+        let (a, c) = at(phi);
+        Ok((a, phi, c))
     }
 }
 
