@@ -87,26 +87,7 @@ impl Flight {
                 return Ok((a, p0, c));
             }
         }
-        let excess = |phi: f64| at(phi).1.mean.thrust - thrust;
-        if excess(0.0) >= 0.0 {
-            return Err(NoTrim::SteeperThanGlide);
-        }
-        let (mut lo, mut hi) = (0.0, phi.max(1e-6));
-        loop {
-            let f = excess(hi);
-            if f.is_nan() {
-                return Err(NoTrim::NoThrust);
-            }
-            if f >= 0.0 {
-                break;
-            }
-            if hi >= wingbeat::FLAP_AMPLITUDE_MAX {
-                return Err(NoTrim::Amplitude(hi));
-            }
-            lo = hi;
-            hi = (1.5 * hi).min(wingbeat::FLAP_AMPLITUDE_MAX);
-        }
-        let phi = crate::solve::root(excess, lo, hi, 1e-13).ok_or(NoTrim::NoThrust)?;
+        let phi = bracketed_amplitude(|phi| at(phi).1.mean.thrust - thrust, phi)?;
         let (a, c) = at(phi);
         Ok((a, phi, c))
     }
@@ -172,32 +153,38 @@ impl Flight {
             }
         }
         guess.set(alpha0);
-        // Bracket the amplitude: no flapping gives too little thrust (else
-        // the descent is steeper than the glide); grow from the quasi-
-        // steady estimate until the thrust suffices.
-        if at(0.0).2 >= 0.0 {
-            return Err(NoTrim::SteeperThanGlide);
-        }
-        let (mut lo, mut hi) = (0.0, p0.max(1e-6));
-        loop {
-            let f = at(hi).2;
-            if f.is_nan() {
-                return Err(NoTrim::NoThrust);
-            }
-            if f >= 0.0 {
-                break;
-            }
-            if hi >= wingbeat::FLAP_AMPLITUDE_MAX {
-                return Err(NoTrim::Amplitude(hi));
-            }
-            lo = hi;
-            hi = (1.5 * hi).min(wingbeat::FLAP_AMPLITUDE_MAX);
-        }
-        let phi = crate::solve::root(|phi| at(phi).2, lo, hi, 1e-13).ok_or(NoTrim::NoThrust)?;
+        let phi = bracketed_amplitude(|phi| at(phi).2, p0)?;
         let (a, m, _) = at(phi);
         checked_root_angle(a)?;
         Ok((a, phi, m))
     }
+}
+
+/// The flap amplitude where the thrust excess (thrust minus thrust needed,
+/// increasing with Φ) vanishes, by a bracket and the Illinois method: no
+/// flapping must give too little thrust (else the descent is steeper than
+/// the glide), and the bracket grows from `start` by half until the thrust
+/// suffices (else the amplitude needed is beyond π).
+fn bracketed_amplitude(mut excess: impl FnMut(f64) -> f64, start: f64) -> Result<f64, NoTrim> {
+    if excess(0.0) >= 0.0 {
+        return Err(NoTrim::SteeperThanGlide);
+    }
+    let (mut lo, mut hi) = (0.0, start.max(1e-6));
+    loop {
+        let f = excess(hi);
+        if f.is_nan() {
+            return Err(NoTrim::NoThrust);
+        }
+        if f >= 0.0 {
+            break;
+        }
+        if hi >= wingbeat::FLAP_AMPLITUDE_MAX {
+            return Err(NoTrim::Amplitude(hi));
+        }
+        lo = hi;
+        hi = (1.5 * hi).min(wingbeat::FLAP_AMPLITUDE_MAX);
+    }
+    crate::solve::root(excess, lo, hi, 1e-13).ok_or(NoTrim::NoThrust)
 }
 
 /// The corrected trim's root angle, if within ±π/2 (the accepted range of
