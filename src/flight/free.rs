@@ -194,7 +194,7 @@ impl Frozen {
     /// Largest section |c_l| at mean α0 and amplitude Φ: |mean| plus the
     /// amplitude of the first harmonic, at the root or the tip.
     pub(super) fn max_section_lift(&self, f: &Flight, alpha0: f64, phi: f64) -> f64 {
-        let sl = f.wing.section_lift();
+        let sl = f.tethered.section_lift;
         let at_c1 = |c1: f64| {
             let h = |(a0, a1): (C, C)| a0.scale(sl.per_alpha0).add(a1.scale(c1));
             let swing = h(self.flap).scale(phi).add(h(self.rest));

@@ -59,6 +59,20 @@ pub(super) struct Multipole {
 }
 
 impl Multipole {
+    /// No vorticity, centred in the bounding box with corners lo and hi [s].
+    fn empty(lo: DVec3, hi: DVec3) -> Multipole {
+        Multipole {
+            c: 0.5 * (lo + hi),
+            lo,
+            hi,
+            f: [0.0; 3],
+            rho: 0.0,
+            strength: 0.0,
+            m: [[0.0; 3]; 3],
+            n: [[[0.0; 3]; 3]; 3],
+        }
+    }
+
     /// The moments of the segments of `parts` about the middle of their
     /// bounding box.
     pub(super) fn of(parts: &[&Segs]) -> Multipole {
@@ -74,17 +88,8 @@ impl Multipole {
                 hi = hi.max(a).max(a + d);
             }
         }
-        let c = 0.5 * (lo + hi);
-        let mut mp = Multipole {
-            c,
-            lo,
-            hi,
-            f: [0.0; 3],
-            rho: 0.0,
-            strength: 0.0,
-            m: [[0.0; 3]; 3],
-            n: [[[0.0; 3]; 3]; 3],
-        };
+        let mut mp = Multipole::empty(lo, hi);
+        let c = mp.c;
         for s in parts {
             for k in 0..s.g.len() {
                 let (a, dv) = ends(s, k);
@@ -117,17 +122,8 @@ impl Multipole {
     /// bounded by |δ| + ρ_child.
     pub(super) fn join(a: &Multipole, b: &Multipole) -> Multipole {
         let (lo, hi) = (a.lo.min(b.lo), a.hi.max(b.hi));
-        let c = 0.5 * (lo + hi);
-        let mut mp = Multipole {
-            c,
-            lo,
-            hi,
-            f: [0.0; 3],
-            rho: 0.0,
-            strength: 0.0,
-            m: [[0.0; 3]; 3],
-            n: [[[0.0; 3]; 3]; 3],
-        };
+        let mut mp = Multipole::empty(lo, hi);
+        let c = mp.c;
         for ch in [a, b] {
             let dv = ch.c - c;
             mp.rho = mp.rho.max(dv.length() + ch.rho);
