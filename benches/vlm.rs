@@ -8,6 +8,9 @@
 //! vlm`).
 #![allow(dead_code)] // `main` is unused while cargo builds this with the test harness
 
+#[path = "../tests/common/pterasoftware_case.rs"]
+mod case;
+
 use flapline::kinematics::WingState;
 use flapline::vlm::{solve, Geometry, Run, VlmConfig};
 use std::time::Instant;
@@ -31,26 +34,7 @@ const PTERASOFTWARE_RERUN_S: f64 = 100.0;
 /// The PteraSoftware case: A = 8, Φ = 20°, ω = 0.5, τ = 4°, 6 × 33 panels,
 /// 40 steps per cycle, 4 cycles, exact geometry; best of `repeats` [s].
 fn pterasoftware_case(far_wake_theta: f64, repeats: usize) -> f64 {
-    let (phi, omega, tau) = (20f64.to_radians(), 0.5, 4f64.to_radians());
-    let cfg = VlmConfig {
-        aspect_ratio: 8.0,
-        chordwise_panels: 6,
-        spanwise_panels: 33,
-        steps_per_cycle: 40,
-        cycles: 4,
-        omega,
-        geometry: Geometry::Exact,
-        far_wake_theta,
-        ..Default::default()
-    };
-    let m = move |t: f64| {
-        let s = WingState {
-            pitch: tau,
-            flap_angle: phi * (omega * t).cos(),
-            ..Default::default()
-        };
-        (s, 0.0)
-    };
+    let (cfg, m) = (case::config(far_wake_theta), case::motion);
     let mut best = f64::INFINITY;
     for _ in 0..repeats {
         let start = Instant::now();

@@ -7,11 +7,12 @@
 //! release, 4 s in the test profile): runs in release builds or with
 //! VLM_HEAVY set.
 
+#[path = "common/pterasoftware_case.rs"]
+mod case;
 mod common;
 
 use common::heavy;
-use flapline::kinematics::WingState;
-use flapline::vlm::{solve, Geometry, VlmConfig};
+use flapline::vlm::solve;
 
 /// (quantity, PteraSoftware's value) from the stored CSV.
 fn reference() -> Vec<(String, f64)> {
@@ -35,26 +36,9 @@ fn exact_lattice_agrees_with_pterasoftware() {
         println!("skipped: set VLM_HEAVY=1");
         return;
     }
-    let (phi, omega, tau) = (20f64.to_radians(), 0.5, 4f64.to_radians());
-    let cfg = VlmConfig {
-        aspect_ratio: 8.0,
-        chordwise_panels: 6,
-        spanwise_panels: 33,
-        steps_per_cycle: 40,
-        cycles: 4,
-        omega,
-        geometry: Geometry::Exact,
-        ..Default::default()
-    };
-    let flap = move |t: f64| {
-        let s = WingState {
-            pitch: tau,
-            flap_angle: phi * (omega * t).cos(),
-            ..Default::default()
-        };
-        (s, 0.0)
-    };
-    let m = solve(&cfg, &flap).expect("runs").mean;
+    let m = solve(&case::config(flapline::vlm::FAR_WAKE_THETA), &case::motion)
+        .expect("runs")
+        .mean;
     // Both wings, ½ρv² and the area of both: twice flapline's one-wing
     // loads in ρSv² (MODEL.md, "Units").
     let ours = |q: &str| match q {
