@@ -183,15 +183,20 @@ pub struct Wing {
 /// Terms of the spanwise series evaluated at interior stations.
 const SPAN_TERMS: u32 = 2048;
 
+/// The aspect ratio if within [ASPECT_RATIO_MIN, ASPECT_RATIO_MAX].
+fn check_aspect_ratio(aspect_ratio: f64) -> Result<f64, Error> {
+    check(
+        "aspectRatio",
+        aspect_ratio,
+        ASPECT_RATIO_MIN,
+        ASPECT_RATIO_MAX,
+    )
+}
+
 impl Wing {
     /// Build the wing of aspect ratio `aspect_ratio` = 2s²/S of the pair [-].
     pub fn new(aspect_ratio: f64) -> Result<Wing, Error> {
-        let a = check(
-            "aspectRatio",
-            aspect_ratio,
-            ASPECT_RATIO_MIN,
-            ASPECT_RATIO_MAX,
-        )?;
+        let a = check_aspect_ratio(aspect_ratio)?;
         let sums = Sums::new(a);
         let forms = build_forms(a, a, &sums);
         Ok(Wing {
@@ -209,12 +214,7 @@ impl Wing {
     /// the paper at aspect ratio A·E, while the units (the A/2 in front of
     /// every load) keep A. E = 1 is [`Wing::new`], bit for bit.
     pub fn with_edge_factor(aspect_ratio: f64, edge_factor: f64) -> Result<Wing, Error> {
-        let a = check(
-            "aspectRatio",
-            aspect_ratio,
-            ASPECT_RATIO_MIN,
-            ASPECT_RATIO_MAX,
-        )?;
+        let a = check_aspect_ratio(aspect_ratio)?;
         if edge_factor == 1.0 {
             return Wing::new(a);
         }
