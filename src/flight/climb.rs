@@ -1,9 +1,9 @@
 //! The climb rate: the largest sustained flight-path angle at one speed.
 
+use super::corrected_climb::{AtSpeed, CorrectedStart};
 use super::free::{FreeCycle, Frozen};
-use super::trim::amplitude_for;
+use super::trim::{amplitude_for, NoTrim};
 use super::{Flight, Mode};
-use crate::corrections::tethered::Tethered;
 use crate::solve;
 use crate::wingbeat;
 
@@ -12,7 +12,7 @@ use crate::wingbeat;
 type Need = (f64, f64, f64, f64);
 
 /// Flight-path angles searched for the climb rate [rad].
-const GAMMA_MAX: f64 = 1.4;
+pub(super) const GAMMA_MAX: f64 = 1.4;
 /// Relative tolerance of the solved climb angles.
 const ANGLE_TOL: f64 = 1e-11;
 
@@ -183,11 +183,11 @@ impl Flight {
 
     /// The climb in either mode by root finding on full trims, over the
     /// whole bracket from the glide to the largest angle.
-    fn climb_general(&self, v: f64) -> Option<Climb> {
+    pub(super) fn climb_general(&self, v: f64) -> Option<Climb> {
         let g0 = self.glide_angle(v).unwrap_or(-GAMMA_MAX);
         let lo = g0 + 1e-12 * (1.0 + g0.abs());
-        let ev = self.corrected_tethered(v);
-        let excess = |g: f64| self.excess(v, g0, g, ev.as_ref());
+        let at = AtSpeed::new(self, v);
+        let excess = |g: f64| self.excess(v, g0, g, at.as_ref());
         if excess(lo) > 0.0 {
             return None;
         }
@@ -195,7 +195,7 @@ impl Flight {
             return Some(self.limited_climb(v, GAMMA_MAX, Limit::Angle));
         }
         let g = solve::root(excess, lo, GAMMA_MAX, ANGLE_TOL)?;
-        Some(self.classify(v, g, ev.as_ref()))
+        self.classify_root(v, g, at.as_ref())
     }
 
     /// The climb in free flight, or with the corrected model: the root of
@@ -213,17 +213,8 @@ impl Flight {
         // tethered one.
         let g0 = start.glide.last.map_or(-GAMMA_MAX, |(_, x)| x.asin());
         let lo = g0 + 1e-12 * (1.0 + g0.abs());
-        let ev = self.corrected_tethered(v);
-        // The excesses of the last trims, so that the root's limit is read
-        // off without trimming there again.
-        let seen = std::cell::Cell::new([(f64::NAN, None); 2]);
-        let excesses = |g: f64| {
-            let e = self.excesses(v, g, ev.as_ref());
-            let [last, _] = seen.get();
-            seen.set([(g, e), last]);
-            e
-        };
-        let excess = |g: f64| excess_of(excesses(g), g0, g);
+        let at = AtSpeed::new(self, v);
+        let excess = |g: f64| excess_of(self.excesses(v, g, at.as_ref()), g0, g);
         let g_t = tethered.angle;
         // At the glide the wings do not flap, so free and tethered flight
         // agree there: the tethered climb exists, so the glide is feasible.
@@ -235,16 +226,17 @@ impl Flight {
                 .climb_free_frozen(v, g0, g_t)
                 .or_else(|| self.climb_general(v));
         }
+        // The corrected model: (γ, Φ) solved together from the last speed's
+        // solution, the search below where that fails.
+        if let Some(at) = &at {
+            let c = self.climb_corrected(at, g_t, tethered.limited_by, &mut start.corrected);
+            if c.is_some() {
+                return c;
+            }
+        }
         let width = 1e-4 + 1e-3 * g_t.abs();
         match root_near(excess, g_t, width, lo) {
-            Some(g) => {
-                let known = seen.get().into_iter().find(|s| s.0 == g).map(|s| s.1);
-                Some(self.classify_from(
-                    v,
-                    g,
-                    known.unwrap_or_else(|| self.excesses(v, g, ev.as_ref())),
-                ))
-            }
+            Some(g) => self.classify_root(v, g, at.as_ref()),
             None => self.climb_general(v),
         }
     }
@@ -275,16 +267,16 @@ impl Flight {
                 let (lift, thrust) = self.requirements(v, g);
                 let a0 = self.mean_alpha0(lift);
                 let (c2, c1, c0) = frozen.thrust(a0);
-                let phi = amplitude_for((c2, c1, c0 - thrust)).ok()?;
+                let phi = amplitude_for((c2, c1, c0 - thrust))?;
                 let power = 2.0 * frozen.power(a0, phi) * rho_sv3;
                 let cl = frozen.max_section_lift(self, a0, phi);
-                Some(((power - pa) / pa, cl / cmax - 1.0))
+                Ok(((power - pa) / pa, cl / cmax - 1.0))
             };
             let next = root_near(|x| excess_of(excesses(x), g0, x), g, width, lo)?;
             let change = (next - g).abs();
             g = next;
             if exact || change <= 1e-10 * g.abs().max(1e-3) {
-                return Some(self.classify_from(v, g, excesses(g)));
+                return Some(self.classify_from(v, g, excesses(g).ok()));
             }
             width = (4.0 * change).max(1e-12 * (1.0 + g.abs()));
         }
@@ -293,11 +285,17 @@ impl Flight {
 
     /// Relative excesses over the power and stall limits at speed v and
     /// climb angle γ (positive past a limit): both grow with γ, and the
-    /// binding one reaches zero first. None where there is no trim.
-    fn excesses(&self, v: f64, g: f64, ev: Option<&Tethered>) -> Option<(f64, f64)> {
+    /// binding one reaches zero first. Why there is no trim, where there
+    /// is none.
+    pub(super) fn excesses(
+        &self,
+        v: f64,
+        g: f64,
+        at: Option<&AtSpeed>,
+    ) -> Result<(f64, f64), NoTrim> {
         let pa = self.bird.power_available_w.max(1e-12);
         let cmax = self.bird.max_lift_coefficient;
-        self.trim_using(v, g, ev).ok().map(|t| {
+        self.trim_using(v, g, at).map(|t| {
             (
                 (t.power_required - pa) / pa,
                 t.max_section_lift / cmax - 1.0,
@@ -306,14 +304,32 @@ impl Flight {
     }
 
     /// The larger excess at γ ([`excess_of`]).
-    fn excess(&self, v: f64, g0: f64, g: f64, ev: Option<&Tethered>) -> f64 {
-        excess_of(self.excesses(v, g, ev), g0, g)
+    fn excess(&self, v: f64, g0: f64, g: f64, at: Option<&AtSpeed>) -> f64 {
+        excess_of(self.excesses(v, g, at), g0, g)
     }
 
     /// The climb at the root γ of the excess, with the limit that binds
     /// there.
-    fn classify(&self, v: f64, g: f64, ev: Option<&Tethered>) -> Climb {
-        self.classify_from(v, g, self.excesses(v, g, ev))
+    pub(super) fn classify(&self, v: f64, g: f64, at: Option<&AtSpeed>) -> Climb {
+        self.classify_from(v, g, self.excesses(v, g, at).ok())
+    }
+
+    /// The climb at a root γ of the excess found by a search on full
+    /// trims, or None where the root is the jump from gliding (no flapping
+    /// needed, just below) to past a limit or to no trim (just above):
+    /// there even the glide is beyond a limit, or untrimmable (a root
+    /// angle beyond ±π/2).
+    fn classify_root(&self, v: f64, g: f64, at: Option<&AtSpeed>) -> Option<Climb> {
+        let d = 1e-9 * (1.0 + g.abs());
+        if let Err(NoTrim::SteeperThanGlide) = self.excesses(v, g - d, at) {
+            if !self
+                .excesses(v, g + d, at)
+                .is_ok_and(|(p, s)| p.max(s) <= 1e-6)
+            {
+                return None;
+            }
+        }
+        Some(self.classify(v, g, at))
     }
 
     /// The climb at the root γ given the excesses there (a root at the jump
@@ -364,10 +380,18 @@ fn root_near(mut excess: impl FnMut(f64) -> f64, g: f64, width: f64, lo: f64) ->
 }
 
 /// The larger of the power and stall excesses at γ; where there is no trim,
-/// feasible below the glide angle γ0 (no flapping is needed) and infeasible
-/// above it (no flap amplitude up to π will do).
-fn excess_of(excesses: Option<(f64, f64)>, g0: f64, g: f64) -> f64 {
-    excesses.map_or(if g < g0 { -1.0 } else { 1.0 }, |(p, s)| p.max(s))
+/// feasible where the descent is steeper than the glide (no flapping is
+/// needed: the trim says so, or γ is below the glide angle γ0 of the
+/// quasi-steady closed form) and infeasible otherwise (no flap amplitude up
+/// to π will do). The trim's own verdict counts for the corrected model,
+/// whose glide is not the closed form's.
+fn excess_of(excesses: Result<(f64, f64), NoTrim>, g0: f64, g: f64) -> f64 {
+    match excesses {
+        Ok((p, s)) => p.max(s),
+        Err(NoTrim::SteeperThanGlide) => -1.0,
+        Err(_) if g < g0 => -1.0,
+        Err(_) => 1.0,
+    }
 }
 
 /// Where the Newton solves of a climb start: from the roots of the last
@@ -377,6 +401,8 @@ fn excess_of(excesses: Option<(f64, f64)>, g0: f64, g: f64) -> f64 {
 pub(super) struct ClimbStart {
     glide: Track,
     limits: [Track; 4],
+    /// The corrected model's last solution (`corrected_climb`).
+    corrected: CorrectedStart,
 }
 
 /// The last two (speed [m/s], root) of one solve along a grid.

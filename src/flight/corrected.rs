@@ -23,41 +23,29 @@ impl Flight {
         alpha0: f64,
         lift: f64,
         thrust: f64,
+        setup: Option<&corrections::Setup>,
     ) -> Result<(f64, f64, wingbeat::Cycle), NoTrim> {
         // The model's set-up at ω (the shed wake's lag matrices), shared by
         // every cycle of the trim.
-        let setup = corrections::setup(&self.wing, omega, self.model);
-        let cycle = |a: f64, phi: f64| self.cycle_using(omega, a, phi, setup.as_ref());
-        let t0 = cycle(alpha0, 0.0).mean.thrust;
-        let tp = cycle(alpha0, 1.0).mean.thrust;
-        let tm = cycle(alpha0, -1.0).mean.thrust;
-        let phi = amplitude_for((0.5 * (tp + tm) - t0, 0.5 * (tp - tm), t0 - thrust))?;
-        if self.model.is_quadratic() {
-            return Ok((alpha0, phi, cycle(alpha0, phi)));
-        }
-        // At fixed Φ the mean lift is exactly linear in ᾱ_g0 (α0 enters the
-        // load vector linearly and the weight cos ϕ does not depend on it):
-        // two cycles give the ᾱ_g0 of the required lift, a third its thrust.
-        // The two lifts by the lift alone, and one weight cos ϕ(t) for the
-        // three cycles (the flap signal does not depend on ᾱ_g0).
-        let at = |phi: f64| -> (f64, wingbeat::Cycle) {
-            let kin = |a: f64| self.flown(omega, a, phi);
-            match &setup {
-                Some(s) => {
-                    let k0 = kin(alpha0);
-                    let w = s.weight(&k0.flap_angle);
-                    let l0 = s.lift_weighted(&k0, &w);
-                    let l1 = s.lift_weighted(&kin(alpha0 + 1.0), &w);
-                    let a0 = alpha0 + (lift - l0) / (l1 - l0);
-                    (a0, s.analyse_weighted(&self.wing, &kin(a0), &w))
-                }
-                None => {
-                    let l0 = cycle(alpha0, phi).mean.lift;
-                    let l1 = cycle(alpha0 + 1.0, phi).mean.lift;
-                    let a0 = alpha0 + (lift - l0) / (l1 - l0);
-                    (a0, cycle(a0, phi))
-                }
+        let built;
+        let setup = match setup {
+            Some(s) => Some(s),
+            None => {
+                built = corrections::setup(&self.wing, omega, self.model);
+                built.as_ref()
             }
+        };
+        let phi = self.fitted_amplitude(omega, alpha0, thrust, setup)?;
+        if self.model.is_quadratic() {
+            return Ok((alpha0, phi, self.cycle_using(omega, alpha0, phi, setup)));
+        }
+        // Each root-angle solve starts from the last one's root (the trims
+        // at neighbouring Φ are close).
+        let start = std::cell::Cell::new(alpha0);
+        let at = |phi: f64| {
+            let (a, c) = self.free_at(omega, start.get(), lift, phi, setup);
+            start.set(if a.is_finite() { a } else { alpha0 });
+            (a, c)
         };
         // Secant on Φ from the quadratic fit's root (the thrust residual is
         // smooth and monotonic there); converged when the step is below
@@ -94,6 +82,105 @@ impl Flight {
 }
 
 impl Flight {
+    /// The first estimate of [`Flight::trim_general`]: the Φ [rad] of the
+    /// thrust `thrust` [ρSv²] from ⟨T⟩ fitted as a quadratic in Φ by three
+    /// cycles at ᾱ_g0 = `alpha0`, or why there is none.
+    pub(super) fn fitted_amplitude(
+        &self,
+        omega: f64,
+        alpha0: f64,
+        thrust: f64,
+        setup: Option<&corrections::Setup>,
+    ) -> Result<f64, NoTrim> {
+        let t = |phi: f64| self.cycle_using(omega, alpha0, phi, setup).mean.thrust;
+        let (t0, tp, tm) = (t(0.0), t(1.0), t(-1.0));
+        amplitude_for((0.5 * (tp + tm) - t0, 0.5 * (tp - tm), t0 - thrust))
+    }
+
+    /// The root angle ᾱ_g0 [rad] at which the mean lift is `lift` [ρSv²]
+    /// with flap amplitude Φ [rad], and the cycle there, by cycle analyses
+    /// with `setup` (the model's set-up at ω, or None for a quadratic
+    /// model), starting from ᾱ_g0 = `alpha0` [rad].
+    ///
+    /// For a quadratic model the mean lift is exactly linear in ᾱ_g0: two
+    /// cycles at ᾱ_g0 = `alpha0` and `alpha0` + 1 give the ᾱ_g0 of the
+    /// required lift, a third its cycle. For the corrected model it is a
+    /// cubic (the third-order angle terms), solved by the secant method on
+    /// the lift alone, with one weight cos ϕ(t) for every cycle (the flap
+    /// signal does not depend on ᾱ_g0).
+    pub(super) fn free_at(
+        &self,
+        omega: f64,
+        alpha0: f64,
+        lift: f64,
+        phi: f64,
+        setup: Option<&corrections::Setup>,
+    ) -> (f64, wingbeat::Cycle) {
+        let kin = |a: f64| self.flown(omega, a, phi);
+        match setup {
+            Some(s) => {
+                // The third-order angle terms make the lift a cubic in
+                // ᾱ_g0: the secant method on the lift alone, from `alpha0`,
+                // to steps below 1e-13 (the lift's relative residual is
+                // then below 1e-12).
+                let k0 = kin(alpha0);
+                let w = s.weight(&k0.flap_angle);
+                let residual = |k: &crate::wingbeat::Kinematics| s.lift_weighted(k, &w) - lift;
+                let (mut a0, mut a1) = (alpha0, alpha0 + 1e-3);
+                let (mut f0, mut k1) = (residual(&k0), kin(a1));
+                for _ in 0..LIFT_STEPS {
+                    let f1 = residual(&k1);
+                    let step = if f1 == f0 {
+                        0.0
+                    } else {
+                        -f1 * (a1 - a0) / (f1 - f0)
+                    };
+                    if !step.is_finite() || step.abs() <= 1e-13 * (1.0 + a1.abs()) {
+                        break;
+                    }
+                    (a0, f0) = (a1, f1);
+                    a1 += step;
+                    k1 = kin(a1);
+                }
+                (a1, s.analyse_weighted(&self.wing, &k1, &w))
+            }
+            None => {
+                let cycle = |a: f64| self.cycle_using(omega, a, phi, None);
+                let l0 = cycle(alpha0).mean.lift;
+                let l1 = cycle(alpha0 + 1.0).mean.lift;
+                let a0 = alpha0 + (lift - l0) / (l1 - l0);
+                (a0, cycle(a0))
+            }
+        }
+    }
+}
+
+impl Flight {
+    /// The first estimate of the corrected tethered trim: the Φ [rad] of
+    /// the thrust `thrust` [ρSv²] in the quasi-steady closed form on the
+    /// same wing at mean α0 = `alpha0`, or why there is none. The
+    /// corrections raise it (the lag costs thrust), so beyond π there is no
+    /// trim either.
+    pub(super) fn quasi_steady_amplitude(
+        &self,
+        omega: f64,
+        alpha0: f64,
+        thrust: f64,
+    ) -> Result<f64, NoTrim> {
+        if self.tethered.thrust.is_nan() || self.tethered.thrust <= 0.0 {
+            return Err(NoTrim::NoThrust);
+        }
+        let rate2 = (thrust - self.glide_thrust(alpha0)) / self.tethered.thrust;
+        if rate2.is_nan() || rate2 < 0.0 {
+            return Err(NoTrim::SteeperThanGlide);
+        }
+        let p0 = rate2.sqrt() / omega;
+        if p0.is_nan() || p0 > wingbeat::FLAP_AMPLITUDE_MAX {
+            return Err(NoTrim::Amplitude(p0));
+        }
+        Ok(p0)
+    }
+
     /// Tethered trim of the corrected model by its closed-form means
     /// (`corrections::tethered`): ᾱ_g0 exactly from the lift at each Φ, Φ
     /// by the secant method from the quasi-steady closed form's amplitude
@@ -106,19 +193,7 @@ impl Flight {
         lift: f64,
         thrust: f64,
     ) -> Result<(f64, f64, corrections::tethered::Means), NoTrim> {
-        if self.tethered.thrust.is_nan() || self.tethered.thrust <= 0.0 {
-            return Err(NoTrim::NoThrust);
-        }
-        let rate2 = (thrust - self.glide_thrust(alpha0)) / self.tethered.thrust;
-        if rate2.is_nan() || rate2 < 0.0 {
-            return Err(NoTrim::SteeperThanGlide);
-        }
-        // The quasi-steady amplitude: the corrections raise it (the lag
-        // costs thrust), so beyond π there is no trim either.
-        let p0 = rate2.sqrt() / omega;
-        if p0.is_nan() || p0 > wingbeat::FLAP_AMPLITUDE_MAX {
-            return Err(NoTrim::Amplitude(p0));
-        }
+        let p0 = self.quasi_steady_amplitude(omega, alpha0, thrust)?;
         let guess = std::cell::Cell::new(alpha0);
         let at = |phi: f64| {
             let amp = ev.amplitude(phi);
@@ -201,5 +276,48 @@ pub(super) fn checked_root_angle(a: f64) -> Result<f64, NoTrim> {
 /// bracket.
 const SECANT_STEPS: usize = 12;
 
+/// Secant steps of the corrected free trim's root angle at most.
+const LIFT_STEPS: usize = 30;
+
 /// Largest number of secant steps of [`Flight::trim_general`].
 const ITERATIONS: usize = 40;
+
+#[cfg(test)]
+mod tests {
+    use super::super::fixtures::{pigeon, stroke};
+    use super::super::Mode;
+    use super::*;
+    use crate::corrections::{Corrections, Model};
+
+    #[test]
+    fn free_corrected_trim_balances_lift_and_thrust() {
+        // The free trim's mean lift and thrust, recomputed by the general
+        // analysis of the flown kinematics (the body's response included),
+        // are the requirements: the root angle's secant stops at steps
+        // below 1e-13 and Φ's below 1e-12·Φ, so the residuals are rounding
+        // (allowed 1e-9 relative). The lift is a cubic in ᾱ_g0 (the
+        // third-order angle terms), so a linear solve would miss it by
+        // 1.4–2.5 % at these speeds.
+        for kappa in [0.0, 0.5] {
+            let f = Flight::new(pigeon(), stroke(kappa), 1.225, Mode::Free)
+                .unwrap()
+                .with_model(Model::Corrected(Corrections::ALL))
+                .unwrap();
+            for v in [8.0, 10.0, 12.7, 15.0] {
+                let t = f.trim(v, 0.0).unwrap();
+                let kin = f.flown(t.omega, t.root_angle, t.flap_amplitude);
+                let c = corrections::analyse(&f.wing, &kin, f.model);
+                let (lift, thrust) = f.requirements(v, 0.0);
+                for (x, y, name) in [
+                    (c.mean.lift, lift, "lift"),
+                    (c.mean.thrust, thrust, "thrust"),
+                ] {
+                    assert!(
+                        (x / y - 1.0).abs() < 1e-9,
+                        "κ={kappa} v={v}: {name} {x} vs {y}"
+                    );
+                }
+            }
+        }
+    }
+}

@@ -23,6 +23,7 @@ mod beat;
 mod bird;
 mod climb;
 mod corrected;
+mod corrected_climb;
 mod economy;
 mod envelope;
 mod free;

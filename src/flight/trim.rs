@@ -1,6 +1,7 @@
 //! Trim at one speed and climb angle, and its warnings.
 
 use super::corrected::checked_root_angle;
+use super::corrected_climb::AtSpeed;
 use super::free::{self, FreeCycle};
 use super::{Flight, Mode};
 use crate::corrections;
@@ -148,13 +149,13 @@ impl Flight {
         })
     }
 
-    /// [`Flight::trim`] with the corrected tethered closed form of this
-    /// speed, if already built.
+    /// [`Flight::trim`] with the corrected model's set-up at this speed, if
+    /// already built.
     pub(super) fn trim_using(
         &self,
         v: f64,
         gamma: f64,
-        ev: Option<&corrections::tethered::Tethered>,
+        at: Option<&AtSpeed>,
     ) -> Result<Trim, NoTrim> {
         let (lift, thrust) = self.requirements(v, gamma);
         let mut alpha0 = self.mean_alpha0(lift);
@@ -206,7 +207,7 @@ impl Flight {
             }
             Mode::Tethered => {
                 let built;
-                let ev = match ev {
+                let ev = match at.and_then(|a| a.tethered()) {
                     Some(e) => e,
                     None => {
                         built = self.corrected_tethered(v).ok_or(NoTrim::NoThrust)?;
@@ -232,7 +233,8 @@ impl Flight {
             }
             Mode::Free if !self.model.is_quadratic() => {
                 // The corrected model: trims by its cycle analyses.
-                let (a0, phi, c) = self.trim_general(omega, alpha0, lift, thrust)?;
+                let (a0, phi, c) =
+                    self.trim_general(omega, alpha0, lift, thrust, at.and_then(|a| a.setup()))?;
                 alpha0 = checked_root_angle(a0)?;
                 Cycle {
                     phi,

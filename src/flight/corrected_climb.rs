@@ -1,0 +1,384 @@
+//! The corrected model's climb: the flight-path angle γ and the flap
+//! amplitude Φ at which a limit binds, solved together.
+//!
+//! The climb is the largest γ at which a trim stays within power and stall
+//! (`climb.rs`). Searching γ with a full trim at each trial costs the
+//! corrected model about 17 trims of 7 cycle means each. Here the trim's
+//! thrust balance and the binding limit are two equations in (γ, Φ):
+//!
+//! - ⟨T⟩(γ, Φ) = need(γ), the root angle set by the lift W·cos γ at each Φ;
+//! - the limit's relative excess (power or stall) = 0.
+//!
+//! Broyden's (1965) method solves them from the last speed's solution and
+//! Jacobian, so that along a grid a climb costs three to six cycle means.
+//! At the root both equations hold, so the angle is the root of the
+//! general search's excess (the same trims, the same limits) to the solver
+//! tolerance; `tests` checks it against that search. Where the solve does
+//! not converge, or the other limit binds first and its solve fails too,
+//! the caller falls back to the general search.
+
+use std::cell::Cell;
+
+use super::climb::{Climb, Limit};
+use super::corrected::checked_root_angle;
+use super::{Flight, Mode};
+use crate::corrections::{self, tethered::Tethered, Setup};
+use crate::wingbeat::FLAP_AMPLITUDE_MAX;
+
+/// Broyden steps of one limit's solve at most.
+const STEPS: usize = 16;
+/// Converged when both steps are below this, relative to max(|γ|, 1e-3)
+/// and to Φ [-] (inside the general search's 1e-11 on γ).
+const STEP_TOL: f64 = 1e-12;
+/// Relative finite-difference step of the first Jacobian [-].
+const FD_STEP: f64 = 1e-6;
+
+/// The corrected model's trim equations at one speed.
+pub(super) struct AtSpeed<'a> {
+    flight: &'a Flight,
+    v: f64,
+    omega: f64,
+    /// The tethered closed form (tethered mode).
+    tethered: Option<Tethered>,
+    /// The cycle set-up at this speed's ω (free mode).
+    setup: Option<Setup>,
+    /// The last root angle, to start the next root-angle solve from [rad].
+    guess: Cell<f64>,
+}
+
+/// A solution (γ, Φ) [rad], the residuals there and the last Jacobian.
+type Solution = ((f64, f64), State, [[f64; 2]; 2]);
+
+/// The trim equations' residuals at (γ, Φ).
+#[derive(Debug, Clone, Copy)]
+struct State {
+    /// ⟨T⟩ − need [ρSv²].
+    thrust: f64,
+    /// (P − P_a)/P_a [-].
+    power: f64,
+    /// c_l,max-relative excess of the largest section lift [-].
+    stall: f64,
+}
+
+impl State {
+    fn limit(&self, limit: Limit) -> f64 {
+        match limit {
+            Limit::Stall => self.stall,
+            _ => self.power,
+        }
+    }
+}
+
+/// Where the corrected climbs along a grid start: the last solution
+/// (speed [m/s], γ [rad], Φ [rad]), its Jacobian and its limit.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct CorrectedStart {
+    last: Option<(f64, f64, f64)>,
+    before: Option<(f64, f64, f64)>,
+    jacobian: Option<[[f64; 2]; 2]>,
+    limit: Option<Limit>,
+}
+
+impl CorrectedStart {
+    /// (γ, Φ) at v on a line through the last two solutions.
+    fn predict(&self, v: f64) -> Option<(f64, f64)> {
+        match (self.last, self.before) {
+            (Some((v1, g1, p1)), Some((v0, g0, p0))) if v1 != v0 => {
+                let s = (v - v1) / (v1 - v0);
+                Some((g1 + (g1 - g0) * s, p1 + (p1 - p0) * s))
+            }
+            (Some((_, g, p)), _) => Some((g, p)),
+            _ => None,
+        }
+    }
+}
+
+impl<'a> AtSpeed<'a> {
+    /// The set-up at speed v [m/s] (None for the quadratic models, which
+    /// need none).
+    pub(super) fn new(flight: &'a Flight, v: f64) -> Option<AtSpeed<'a>> {
+        if flight.model.is_quadratic() {
+            return None;
+        }
+        let omega = flight.omega(v);
+        let tethered = flight.corrected_tethered(v);
+        let setup = match flight.mode {
+            Mode::Free => corrections::setup(&flight.wing, omega, flight.model),
+            Mode::Tethered => None,
+        };
+        Some(AtSpeed {
+            flight,
+            v,
+            omega,
+            tethered,
+            setup,
+            guess: Cell::new(f64::NAN),
+        })
+    }
+
+    /// The tethered closed form, if in tethered mode.
+    pub(super) fn tethered(&self) -> Option<&Tethered> {
+        self.tethered.as_ref()
+    }
+
+    /// The cycle set-up, if in free mode.
+    pub(super) fn setup(&self) -> Option<&Setup> {
+        self.setup.as_ref()
+    }
+
+    /// The residuals at climb angle γ [rad] and flap amplitude Φ [rad],
+    /// with the root angle of the lift W·cos γ (the trim's at that Φ);
+    /// None outside the trims' ranges.
+    fn state(&self, g: f64, phi: f64) -> Option<State> {
+        let f = self.flight;
+        if !(phi > 0.0 && phi <= FLAP_AMPLITUDE_MAX) {
+            return None;
+        }
+        let (lift, thrust) = f.requirements(self.v, g);
+        let alpha0 = f.mean_alpha0(lift);
+        let rho_sv3 = f.density * f.one_wing * self.v.powi(3);
+        let start = if self.guess.get().is_finite() {
+            self.guess.get()
+        } else {
+            alpha0
+        };
+        let (mean_thrust, power, cl) = match &self.tethered {
+            Some(ev) => {
+                let amp = ev.amplitude(phi);
+                let a = checked_root_angle(ev.root_angle_with(lift, start, &amp)).ok()?;
+                self.guess.set(a);
+                let m = ev.means_with(a, &amp);
+                let a1_amp = (1.0 - f.stroke.twist_ratio).abs() * phi * self.omega;
+                let cl = f
+                    .tethered
+                    .section_lift
+                    .largest(a, f.stroke.mean_twist_gradient, a1_amp);
+                (m.thrust, m.power, cl)
+            }
+            None => {
+                let (a, c) = f.free_at(self.omega, start, lift, phi, self.setup.as_ref());
+                checked_root_angle(a).ok()?;
+                self.guess.set(a);
+                (c.mean.thrust, c.mean.power, c.max_section_lift)
+            }
+        };
+        let pa = f.bird.power_available_w.max(1e-12);
+        let s = State {
+            thrust: mean_thrust - thrust,
+            power: (2.0 * power * rho_sv3 - pa) / pa,
+            stall: cl / f.bird.max_lift_coefficient - 1.0,
+        };
+        [s.thrust, s.power, s.stall]
+            .iter()
+            .all(|x| x.is_finite())
+            .then_some(s)
+    }
+
+    /// The trim's first estimate of Φ at climb angle γ [rad]
+    /// (`Flight::quasi_steady_amplitude` or `Flight::fitted_amplitude`), or
+    /// why the trim fails there.
+    fn first_estimate(&self, g: f64) -> Result<f64, super::NoTrim> {
+        let f = self.flight;
+        let (lift, thrust) = f.requirements(self.v, g);
+        let alpha0 = f.mean_alpha0(lift);
+        match f.mode {
+            Mode::Tethered => f.quasi_steady_amplitude(self.omega, alpha0, thrust),
+            Mode::Free => f.fitted_amplitude(self.omega, alpha0, thrust, self.setup.as_ref()),
+        }
+    }
+
+    /// The (γ, Φ) where `limit` binds, by Broyden's method from (γ, Φ) =
+    /// `x` and Jacobian `jac` (by finite differences if None); the
+    /// solution, the state there and the last Jacobian, or None if the
+    /// solve fails.
+    fn solve(&self, limit: Limit, x: (f64, f64), jac: Option<[[f64; 2]; 2]>) -> Option<Solution> {
+        let residual = |s: &State| [s.thrust, s.limit(limit)];
+        let (mut g, mut phi) = x;
+        let mut s = self.state(g, phi)?;
+        let mut f = residual(&s);
+        let mut j = match jac {
+            Some(j) => j,
+            None => {
+                let (dg, dp) = (FD_STEP * g.abs().max(1e-2), FD_STEP * phi);
+                let fg = residual(&self.state(g + dg, phi)?);
+                let fp = residual(&self.state(g, phi + dp)?);
+                [
+                    [(fg[0] - f[0]) / dg, (fp[0] - f[0]) / dp],
+                    [(fg[1] - f[1]) / dg, (fp[1] - f[1]) / dp],
+                ]
+            }
+        };
+        for _ in 0..STEPS {
+            let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+            if !(det.is_finite() && det != 0.0) {
+                return None;
+            }
+            let dg = -(j[1][1] * f[0] - j[0][1] * f[1]) / det;
+            let dp = -(j[0][0] * f[1] - j[1][0] * f[0]) / det;
+            if !(dg.is_finite() && dp.is_finite()) {
+                return None;
+            }
+            let (gn, pn) = (g + dg, phi + dp);
+            if gn.abs() >= super::climb::GAMMA_MAX || gn.is_nan() {
+                return None;
+            }
+            let sn = self.state(gn, pn)?;
+            let fnew = residual(&sn);
+            // Broyden's update: J += (Δf − J·Δx)·Δxᵀ/(Δx·Δx).
+            let dd = dg * dg + dp * dp;
+            for r in 0..2 {
+                let u = (fnew[r] - f[r]) - (j[r][0] * dg + j[r][1] * dp);
+                j[r][0] += u * dg / dd;
+                j[r][1] += u * dp / dd;
+            }
+            (g, phi, s, f) = (gn, pn, sn, fnew);
+            if dg.abs() <= STEP_TOL * g.abs().max(1e-3) && dp.abs() <= STEP_TOL * phi {
+                return Some(((g, phi), s, j));
+            }
+        }
+        None
+    }
+
+    /// The climb from (γ, Φ) = `x` with the limit `first` tried first, or
+    /// None (the caller then searches). Updates `start`.
+    fn climb(&self, x: (f64, f64), first: Limit, start: &mut CorrectedStart) -> Option<Climb> {
+        let other = |l: Limit| {
+            if l == Limit::Stall {
+                Limit::Power
+            } else {
+                Limit::Stall
+            }
+        };
+        let (mut limit, mut x, mut jac) = (first, x, start.jacobian);
+        for _ in 0..2 {
+            let (sol, s, j) = self.solve(limit, x, jac)?;
+            // The trim's root is where the thrust rises with Φ (the
+            // smallest amplitude that gives the thrust; past the largest
+            // thrust a second root falls back): checked by a difference.
+            let below = self.state(sol.0, sol.1 * (1.0 - FD_STEP))?;
+            if below.thrust >= s.thrust {
+                return None;
+            }
+            // The other limit must not be exceeded there (else it binds at
+            // a smaller angle), and the trim must exist there by its own
+            // first estimate (else this is a root the trim never reaches,
+            // e.g. below the glide, where no flapping is needed).
+            if s.limit(other(limit)) <= 0.0 {
+                self.first_estimate(sol.0).ok()?;
+                start.before = start.last;
+                start.last = Some((self.v, sol.0, sol.1));
+                start.jacobian = Some(j);
+                start.limit = Some(limit);
+                // The binding limit as `Flight::classify_from` names it.
+                let limited_by = if s.power >= s.stall {
+                    Limit::Power
+                } else {
+                    Limit::Stall
+                };
+                return Some(Climb {
+                    rate: self.v * sol.0.sin(),
+                    angle: sol.0,
+                    limited_by,
+                });
+            }
+            (limit, x, jac) = (other(limit), sol, None);
+        }
+        None
+    }
+}
+
+impl Flight {
+    /// The corrected model's climb at speed v by [`AtSpeed::climb`], from
+    /// the last solution along a grid or from the quasi-steady tethered
+    /// climb (angle γ_t [rad], limit `limit_t`) at the first speed; None
+    /// where that fails.
+    pub(super) fn climb_corrected(
+        &self,
+        at: &AtSpeed,
+        g_t: f64,
+        limit_t: Limit,
+        start: &mut CorrectedStart,
+    ) -> Option<Climb> {
+        let v = at.v;
+        let (x, first) = match (start.predict(v), start.limit) {
+            (Some(x), Some(l)) => (x, l),
+            _ => {
+                // The quasi-steady amplitude at γ_t (the tethered closed
+                // form's, on the same wing).
+                let (lift, thrust) = self.requirements(v, g_t);
+                let rate2 =
+                    (thrust - self.glide_thrust(self.mean_alpha0(lift))) / self.tethered.thrust;
+                let phi = rate2.max(0.0).sqrt() / at.omega;
+                start.jacobian = None;
+                ((g_t, phi), limit_t)
+            }
+        };
+        let c = at.climb(x, first, start);
+        if c.is_none() {
+            *start = CorrectedStart::default();
+        }
+        c
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::fixtures::{pigeon, stroke};
+    use super::*;
+    use crate::corrections::{Corrections, Model};
+
+    #[test]
+    fn corrected_climbs_are_where_the_full_trims_reach_a_limit() {
+        // Along a grid (each solve from the last one's solution), the climb
+        // angle must be where the full trims' excess over the limits
+        // (`Flight::excesses`, each trim solved on its own) changes sign,
+        // with the limit that binds there. The Broyden steps end below
+        // 1e-12 rad and the trims' Φ below 1e-13, so the excess, of slope
+        // O(1) per radian, is checked 1e-9 rad either side. Where the climb
+        // ends at the largest thrust (the amplitude limit, a jump to no
+        // trim) the trims' roots are ill-conditioned (a fold: Φ to the
+        // square root of the residual) and a trim's bracket, grown by half
+        // at a time, can step over the last narrow window of thrust: 1e-5
+        // rad there (the two searches differ by up to 2e-6 rad, measured
+        // at κ = 0.9). The grid crosses the speeds where the limit changes.
+        for mode in [Mode::Tethered, Mode::Free] {
+            for kappa in [0.0, 0.5, 0.9] {
+                let f = Flight::new(pigeon(), stroke(kappa), 1.225, mode)
+                    .unwrap()
+                    .with_model(Model::Corrected(Corrections::ALL))
+                    .unwrap();
+                // From 6 m/s: below, the wing needs C_L > 2.7 and ω > 2,
+                // far outside the model, and the free trims' quadratic fit
+                // fails erratically from one angle to the next.
+                let speeds: Vec<f64> = (0..60).map(|k| 6.0 + 0.4 * k as f64).collect();
+                let mut limits = std::collections::BTreeSet::new();
+                for (&v, c) in speeds.iter().zip(&f.climbs(&speeds)) {
+                    let Some(c) = c else { continue };
+                    limits.insert(c.limited_by.name());
+                    if c.limited_by == Limit::Angle {
+                        continue;
+                    }
+                    let d = if c.limited_by == Limit::Amplitude {
+                        1e-5
+                    } else {
+                        1e-9
+                    };
+                    // No trim is feasible below the glide (no flapping
+                    // needed) and infeasible otherwise (`climb::excess_of`).
+                    let excess = |g: f64| match f.excesses(v, g, None) {
+                        Ok((p, s)) => p.max(s),
+                        Err(crate::flight::NoTrim::SteeperThanGlide) => -1.0,
+                        Err(_) => f64::INFINITY,
+                    };
+                    let (below, above) = (excess(c.angle - d), excess(c.angle + d));
+                    assert!(
+                        below <= 0.0 && above > 0.0,
+                        "{mode:?} κ={kappa} v={v}: {c:?}, excess {below} to {above}"
+                    );
+                    assert_eq!(f.classify(v, c.angle, None).limited_by, c.limited_by);
+                }
+                assert!(limits.len() >= 2, "{mode:?} κ={kappa}: only {limits:?}");
+            }
+        }
+    }
+}
