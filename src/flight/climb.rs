@@ -198,11 +198,12 @@ impl Flight {
         self.classify_root(v, g, at.as_ref())
     }
 
-    /// The climb in free flight, or with the corrected model: the root of
-    /// the same excess as [`Self::climb_general`], bracketed about the
-    /// climb angle of the quasi-steady tethered closed form on the same wing
-    /// and
-    /// widened eightfold until the excess changes sign (the body's motion
+    /// The climb in free flight, or with the corrected model: the paper's
+    /// free climb by [`Self::climb_free_frozen`], the corrected model's by
+    /// [`Flight::climb_corrected`], and otherwise the root of the same
+    /// excess as [`Self::climb_general`], bracketed about the climb angle of
+    /// the quasi-steady tethered closed form on the same wing and widened
+    /// eightfold until the excess changes sign (the body's motion
     /// changes power and lift by well under a percent, so the two angles
     /// are close); the whole bracket where that fails.
     fn climb_free(&self, v: f64, start: &mut ClimbStart) -> Option<Climb> {
