@@ -205,7 +205,8 @@ impl Tethered {
 
     /// [`Tethered::root_angle`] with the set-up of this Φ: Newton's method
     /// on the lift's cubic in ᾱ_g0 from `guess`, the secant on the full
-    /// lift if that fails.
+    /// lift if that fails; NaN if neither converges (no root angle gives
+    /// the lift).
     pub fn root_angle_with(&self, lift: f64, guess: f64, amp: &Amplitude) -> f64 {
         let l = amp.lift;
         let mut x = guess;
@@ -242,7 +243,9 @@ impl Tethered {
             (x0, f0) = (x1, f1);
             x1 += step;
         }
-        x1
+        // Not converged: the lift is out of reach (beyond the cubic's
+        // largest value).
+        f64::NAN
     }
 
     /// The cycle means at mean root angle a = ᾱ_g0 [rad] and flap

@@ -35,8 +35,9 @@ impl Flight {
                 built.as_ref()
             }
         };
-        let phi = self.fitted_amplitude(omega, alpha0, thrust, setup)?;
+        let fitted = self.fitted_amplitude(omega, alpha0, thrust, setup);
         if self.model.is_quadratic() {
+            let phi = fitted?;
             return Ok((alpha0, phi, self.cycle_using(omega, alpha0, phi, setup)));
         }
         // Each root-angle solve starts from the last one's root (the trims
@@ -46,6 +47,23 @@ impl Flight {
             let (a, c) = self.free_at(omega, start.get(), lift, phi, setup);
             start.set(if a.is_finite() { a } else { alpha0 });
             (a, c)
+        };
+        // The fit through Φ = 0 and ±1 rad is only approximate for the
+        // corrected model (its thrust is not quadratic in Φ): where it has
+        // no root, the bracket decides from the thrust itself (a Φ whose
+        // lift no root angle reaches ends it: no trim).
+        let Ok(phi) = fitted else {
+            let excess = |phi: f64| {
+                let (a, c) = at(phi);
+                if a.is_nan() {
+                    f64::NAN
+                } else {
+                    c.mean.thrust - thrust
+                }
+            };
+            let phi = bracketed_amplitude(excess, FIT_FAILED_START)?;
+            let (a, c) = at(phi);
+            return Ok((a, phi, c));
         };
         // Secant on Φ from the quadratic fit's root (the thrust residual is
         // smooth and monotonic there); converged when the step is below
@@ -124,10 +142,31 @@ impl Flight {
                 // to steps below 1e-13 (the lift's relative residual is
                 // then below 1e-12).
                 let k0 = kin(alpha0);
+                // The body's response depends on the mean root angle only
+                // through the sweep's pitching moment and the thrust's
+                // moment about a root above the centre of mass: without
+                // both, the flown kinematics at another angle are these
+                // with the root twist shifted (no new response).
+                let fixed = self.stroke.sweep_amplitude == 0.0 && self.bird.root_above_m == 0.0;
+                let kin = |a: f64| {
+                    if fixed {
+                        crate::wingbeat::Kinematics {
+                            root_twist: k0.root_twist.combine(
+                                1.0,
+                                &crate::wingbeat::Signal::constant(1.0),
+                                a - alpha0,
+                            ),
+                            ..k0
+                        }
+                    } else {
+                        kin(a)
+                    }
+                };
                 let w = s.weight(&k0.flap_angle);
                 let residual = |k: &crate::wingbeat::Kinematics| s.lift_weighted(k, &w) - lift;
                 let (mut a0, mut a1) = (alpha0, alpha0 + 1e-3);
                 let (mut f0, mut k1) = (residual(&k0), kin(a1));
+                let mut converged = false;
                 for _ in 0..LIFT_STEPS {
                     let f1 = residual(&k1);
                     let step = if f1 == f0 {
@@ -135,14 +174,25 @@ impl Flight {
                     } else {
                         -f1 * (a1 - a0) / (f1 - f0)
                     };
-                    if !step.is_finite() || step.abs() <= 1e-13 * (1.0 + a1.abs()) {
+                    if !step.is_finite() {
+                        break;
+                    }
+                    if step.abs() <= 1e-13 * (1.0 + a1.abs()) {
+                        converged = true;
                         break;
                     }
                     (a0, f0) = (a1, f1);
                     a1 += step;
                     k1 = kin(a1);
                 }
-                (a1, s.analyse_weighted(&self.wing, &k1, &w))
+                // Where the lift is out of the cubic's reach (beyond its
+                // largest value, or a secant that wanders), no root angle.
+                let a = if converged && residual(&k1).abs() <= 1e-9 * lift.abs() {
+                    a1
+                } else {
+                    f64::NAN
+                };
+                (a, s.analyse_weighted(&self.wing, &k1, &w))
             }
             None => {
                 let cycle = |a: f64| self.cycle_using(omega, a, phi, None);
@@ -262,10 +312,13 @@ fn bracketed_amplitude(mut excess: impl FnMut(f64) -> f64, start: f64) -> Result
     crate::solve::root(excess, lo, hi, 1e-13).ok_or(NoTrim::NoThrust)
 }
 
-/// The corrected trim's root angle, if within ±π/2 (the accepted range of
+/// The corrected trim's root angle, if one was found (NaN: none gives the
+/// lift) and within ±π/2 (the accepted range of
 /// a root twist, `lifting_line::ANGLE_MAX`).
 pub(super) fn checked_root_angle(a: f64) -> Result<f64, NoTrim> {
-    if a.abs() <= crate::lifting_line::ANGLE_MAX {
+    if a.is_nan() {
+        Err(NoTrim::Lift)
+    } else if a.abs() <= crate::lifting_line::ANGLE_MAX {
         Ok(a)
     } else {
         Err(NoTrim::RootAngle(a))
@@ -275,6 +328,10 @@ pub(super) fn checked_root_angle(a: f64) -> Result<f64, NoTrim> {
 /// Secant steps of the corrected tethered trim before it falls back to a
 /// bracket.
 const SECANT_STEPS: usize = 12;
+
+/// Where the bracket of [`Flight::trim_general`] starts when the quadratic
+/// fit has no root [rad].
+const FIT_FAILED_START: f64 = 0.1;
 
 /// Secant steps of the corrected free trim's root angle at most.
 const LIFT_STEPS: usize = 30;
@@ -293,18 +350,28 @@ mod tests {
     fn free_corrected_trim_balances_lift_and_thrust() {
         // The free trim's mean lift and thrust, recomputed by the general
         // analysis of the flown kinematics (the body's response included),
-        // are the requirements: the root angle's secant stops at steps
-        // below 1e-13 and Φ's below 1e-12·Φ, so the residuals are rounding
-        // (allowed 1e-9 relative). The lift is a cubic in ᾱ_g0 (the
-        // third-order angle terms), so a linear solve would miss it by
-        // 1.4–2.5 % at these speeds.
+        // are the requirements at every speed of 3–15 m/s that trims: the
+        // root angle's secant stops at steps below 1e-13 and Φ's below
+        // 1e-12·Φ, so the residuals are rounding (allowed 1e-9 relative).
+        // The lift is a cubic in ᾱ_g0 (the third-order angle terms), so a
+        // linear solve would miss it by 1.4–2.5 % at 8–15 m/s.
+        let mut lift_capped = false;
         for kappa in [0.0, 0.5] {
             let f = Flight::new(pigeon(), stroke(kappa), 1.225, Mode::Free)
                 .unwrap()
                 .with_model(Model::Corrected(Corrections::ALL))
                 .unwrap();
-            for v in [8.0, 10.0, 12.7, 15.0] {
-                let t = f.trim(v, 0.0).unwrap();
+            let mut trimmed = 0;
+            for k in 0..25 {
+                let v = 3.0 + 0.5 * k as f64;
+                let t = match f.trim(v, 0.0) {
+                    Ok(t) => t,
+                    Err(e) => {
+                        lift_capped |= e == NoTrim::Lift;
+                        continue;
+                    }
+                };
+                trimmed += 1;
                 let kin = f.flown(t.omega, t.root_angle, t.flap_amplitude);
                 let c = corrections::analyse(&f.wing, &kin, f.model);
                 let (lift, thrust) = f.requirements(v, 0.0);
@@ -318,6 +385,11 @@ mod tests {
                     );
                 }
             }
+            assert!(trimmed >= 15, "κ={kappa}: {trimmed} trims");
         }
+        // Slow enough, no root angle gives the lift (the cubic's largest
+        // value is below it): said so, not a trim with the wrong lift.
+        assert!(lift_capped);
+        assert!(NoTrim::Lift.explain(4.5, 0.0).contains("fly faster"));
     }
 }

@@ -183,7 +183,18 @@ impl<'a> AtSpeed<'a> {
         let alpha0 = f.mean_alpha0(lift);
         match f.mode {
             Mode::Tethered => f.quasi_steady_amplitude(self.omega, alpha0, thrust),
-            Mode::Free => f.fitted_amplitude(self.omega, alpha0, thrust, self.setup.as_ref()),
+            Mode::Free => f
+                .fitted_amplitude(self.omega, alpha0, thrust, self.setup.as_ref())
+                .or_else(|_| {
+                    // `Flight::trim_general` then brackets from Φ = 0,
+                    // where the thrust must fall short.
+                    let (_, c) = f.free_at(self.omega, alpha0, lift, 0.0, self.setup.as_ref());
+                    if c.mean.thrust < thrust {
+                        Ok(0.0)
+                    } else {
+                        Err(super::NoTrim::SteeperThanGlide)
+                    }
+                }),
         }
     }
 
@@ -371,8 +382,15 @@ mod tests {
                         Err(_) => f64::INFINITY,
                     };
                     let (below, above) = (excess(c.angle - d), excess(c.angle + d));
+                    // Past the largest thrust a trim may find a root on a
+                    // later branch of ⟨T⟩(Φ) (at κ = 0.9 the corrected
+                    // thrust turns over near Φ = 0.3 and the trims jump to
+                    // Φ ≈ 0.96, where it falls: far outside the goal
+                    // region's Φ ≤ 0.35), so above the amplitude limit only
+                    // the trim below is checked.
+                    let above_ok = above > 0.0 || c.limited_by == Limit::Amplitude;
                     assert!(
-                        below <= 0.0 && above > 0.0,
+                        below <= 0.0 && above_ok,
                         "{mode:?} κ={kappa} v={v}: {c:?}, excess {below} to {above}"
                     );
                     assert_eq!(f.classify(v, c.angle, None).limited_by, c.limited_by);

@@ -24,6 +24,9 @@ pub enum NoTrim {
     /// its third-order angle terms mean nothing (the paper's model has no
     /// such limit).
     RootAngle(f64),
+    /// No mean root angle gives the corrected model the lift needed: its
+    /// third-order angle terms cap the mean lift at each flap amplitude.
+    Lift,
 }
 
 impl NoTrim {
@@ -42,6 +45,11 @@ impl NoTrim {
             NoTrim::RootAngle(a) => format!(
                 "{at}: the corrected model needs a mean root angle of {a:.3} rad, beyond ±π/2; fly \
                  faster or lighter (speed, bird.massKg), or use model \"paper\""
+            ),
+            NoTrim::Lift => format!(
+                "{at}: no mean root angle gives the corrected model the lift needed (its \
+                 third-order angle terms cap the lift); fly faster or lighter (speed, \
+                 bird.massKg), or use model \"paper\""
             ),
             NoTrim::Amplitude(phi) => format!(
                 "{at}: the thrust needed takes a flap amplitude of {phi:.3} rad, beyond π; fly \
