@@ -1,8 +1,9 @@
-//! One-dimensional root finding and minimisation on a bracket.
+//! One-dimensional root finding and minimisation on a bracket, and
+//! Broyden's method for two equations.
 //!
 //! Used only where the model has no algebraic answer (the climb angle at
 //! which a limit becomes active, the speeds where the limits meet, the
-//! minimum of the power curve).
+//! minimum of the power curve, the corrected model's trims and climbs).
 
 /// A root of `f` in [a, b], where f(a) and f(b) differ in sign (or one is
 /// zero): the Illinois variant of regula falsi (Dowell & Jarratt 1971),
@@ -157,6 +158,92 @@ pub fn minimise_on_values(
     Some(if f(x).is_finite() { x } else { grid[k] })
 }
 
+/// An N × N Jacobian, rows the equations and columns the unknowns.
+pub type Jacobian<const N: usize> = [[f64; N]; N];
+
+/// The solution d of J·d = b by Gaussian elimination with partial
+/// pivoting, or None where J is singular (a zero or non-finite pivot).
+fn linear_solve<const N: usize>(mut j: Jacobian<N>, mut b: [f64; N]) -> Option<[f64; N]> {
+    for c in 0..N {
+        let p = (c..N).max_by(|&x, &y| j[x][c].abs().total_cmp(&j[y][c].abs()))?;
+        j.swap(c, p);
+        b.swap(c, p);
+        let pivot = j[c][c];
+        if !(pivot.is_finite() && pivot != 0.0) {
+            return None;
+        }
+        let row = j[c];
+        for r in c + 1..N {
+            let m = j[r][c] / pivot;
+            for (x, y) in j[r][c..].iter_mut().zip(&row[c..]) {
+                *x -= m * y;
+            }
+            b[r] -= m * b[c];
+        }
+    }
+    let mut d = [0.0; N];
+    for r in (0..N).rev() {
+        let tail: f64 = (r + 1..N).map(|k| j[r][k] * d[k]).sum();
+        d[r] = (b[r] - tail) / j[r][r];
+    }
+    d.iter().all(|v| v.is_finite()).then_some(d)
+}
+
+/// A root of N equations f(x) = 0 in N unknowns by Broyden's (1965)
+/// method from `x0`, with the Jacobian `jac` or, if None, forward
+/// differences of steps `h`. Converged when each step is within `tol` of
+/// its point (an absolute bound per unknown, from the point). Returns the
+/// root (the last point f was evaluated at) and the last Jacobian; None
+/// where f fails (None, or a value not finite), the Jacobian is singular,
+/// or `steps` steps do not converge.
+pub fn broyden<const N: usize>(
+    mut f: impl FnMut([f64; N]) -> Option<[f64; N]>,
+    x0: [f64; N],
+    jac: Option<Jacobian<N>>,
+    h: [f64; N],
+    tol: impl Fn([f64; N]) -> [f64; N],
+    steps: usize,
+) -> Option<([f64; N], Jacobian<N>)> {
+    let mut eval = |x: [f64; N]| f(x).filter(|r| r.iter().all(|v| v.is_finite()));
+    let mut x = x0;
+    let mut fx = eval(x)?;
+    let mut j = match jac {
+        Some(j) => j,
+        None => {
+            let mut j = [[0.0; N]; N];
+            for c in 0..N {
+                let mut xc = x;
+                xc[c] += h[c];
+                let fc = eval(xc)?;
+                for r in 0..N {
+                    j[r][c] = (fc[r] - fx[r]) / h[c];
+                }
+            }
+            j
+        }
+    };
+    for _ in 0..steps {
+        let d = linear_solve(j, fx.map(|v| -v))?;
+        let next: [f64; N] = std::array::from_fn(|k| x[k] + d[k]);
+        let fn_ = eval(next)?;
+        // Broyden's update: J += (Δf − J·Δx)·Δxᵀ/(Δx·Δx).
+        let dd: f64 = d.iter().map(|v| v * v).sum();
+        for r in 0..N {
+            let jd: f64 = (0..N).map(|k| j[r][k] * d[k]).sum();
+            let u = (fn_[r] - fx[r]) - jd;
+            for k in 0..N {
+                j[r][k] += u * d[k] / dd;
+            }
+        }
+        (x, fx) = (next, fn_);
+        let t = tol(x);
+        if (0..N).all(|k| d[k].abs() <= t[k]) {
+            return Some((x, j));
+        }
+    }
+    None
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -191,5 +278,36 @@ mod tests {
         // A kinked function still converges to its corner.
         let k = minimise(|x: f64| (x - 0.7).abs(), 0.0, 2.0, 1e-10);
         assert!((k - 0.7).abs() < 1e-9);
+    }
+
+    #[test]
+    fn broyden_solves_nonlinear_systems() {
+        // x² + y² = 4 and x·y = 1: the root near (1.93, 0.52) is
+        // x = √(2 + √3), y = 1/x (from (x² + y²)² − 4(xy)² = (x² − y²)²).
+        let x = (2.0 + 3f64.sqrt()).sqrt();
+        let f = |p: [f64; 2]| Some([p[0] * p[0] + p[1] * p[1] - 4.0, p[0] * p[1] - 1.0]);
+        let (r, _) =
+            broyden(f, [1.8, 0.6], None, [1e-7, 1e-7], |_| [1e-14, 1e-14], 30).expect("converges");
+        assert!(
+            (r[0] - x).abs() < 1e-12 && (r[1] - 1.0 / x).abs() < 1e-12,
+            "{r:?}"
+        );
+        // A singular Jacobian (f independent of y) is refused.
+        let g = |p: [f64; 2]| Some([p[0] - 1.0, p[0] - 2.0]);
+        assert!(broyden(g, [0.0, 0.0], None, [1e-6, 1e-6], |_| [1e-12; 2], 10).is_none());
+        // Three equations: x + y + z = 6, x·y·z = 6, x² + y² + z² = 14 has
+        // the root (1, 2, 3) near (1.1, 1.9, 3.05).
+        let f3 = |p: [f64; 3]| {
+            Some([
+                p[0] + p[1] + p[2] - 6.0,
+                p[0] * p[1] * p[2] - 6.0,
+                p[0] * p[0] + p[1] * p[1] + p[2] * p[2] - 14.0,
+            ])
+        };
+        let (r, _) =
+            broyden(f3, [1.1, 1.9, 3.05], None, [1e-7; 3], |_| [1e-14; 3], 40).expect("converges");
+        for (x, y) in r.iter().zip([1.0, 2.0, 3.0]) {
+            assert!((x - y).abs() < 1e-12, "{r:?}");
+        }
     }
 }

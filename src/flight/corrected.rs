@@ -65,6 +65,13 @@ impl Flight {
             let (a, c) = at(phi);
             return Ok((a, phi, c));
         };
+        // Lift and thrust together from (α0, the fit's Φ); the secant on Φ
+        // below, with a root-angle solve at each Φ, where that fails.
+        if let Some(s) = setup {
+            if let Some(t) = self.trim_free_joint(omega, alpha0, lift, thrust, phi, s) {
+                return Ok(t);
+            }
+        }
         // Secant on Φ from the quadratic fit's root (the thrust residual is
         // smooth and monotonic there); converged when the step is below
         // 1e-12·Φ. Where it does not converge (or leaves [0, π]), a bracket
@@ -113,6 +120,41 @@ impl Flight {
         let t = |phi: f64| self.cycle_using(omega, alpha0, phi, setup).mean.thrust;
         let (t0, tp, tm) = (t(0.0), t(1.0), t(-1.0));
         amplitude_for((0.5 * (tp + tm) - t0, 0.5 * (tp - tm), t0 - thrust))
+    }
+
+    /// The corrected free trim as two equations in (ᾱ_g0, Φ), mean lift
+    /// `lift` and thrust `thrust` [ρSv²], by Broyden's method from
+    /// (`alpha0`, `phi0`) [rad]: one cycle analysis a step, where the
+    /// secant on Φ solves the root angle at each Φ. Steps end below 1e-13
+    /// (relative to 1 + |ᾱ_g0| and to Φ). None where it fails or leaves
+    /// the trims' ranges (the secant then decides).
+    fn trim_free_joint(
+        &self,
+        omega: f64,
+        alpha0: f64,
+        lift: f64,
+        thrust: f64,
+        phi0: f64,
+        setup: &corrections::Setup,
+    ) -> Option<(f64, f64, wingbeat::Cycle)> {
+        let last = std::cell::RefCell::new(None);
+        let residual = |[a, phi]: [f64; 2]| {
+            let in_range = phi > 0.0
+                && phi <= wingbeat::FLAP_AMPLITUDE_MAX
+                && a.abs() <= crate::lifting_line::ANGLE_MAX;
+            if !in_range {
+                return None;
+            }
+            let kin = self.flown(omega, a, phi);
+            let c = setup.analyse_weighted(&self.wing, &kin, &setup.weight(&kin.flap_angle));
+            let r = [c.mean.lift - lift, c.mean.thrust - thrust];
+            *last.borrow_mut() = Some((a, phi, c));
+            Some(r)
+        };
+        let h = [1e-6, 1e-6 * phi0];
+        let tol = |[a, phi]: [f64; 2]| [1e-13 * (1.0 + a.abs()), 1e-13 * phi];
+        crate::solve::broyden(residual, [alpha0, phi0], None, h, tol, JOINT_STEPS)?;
+        last.into_inner()
     }
 
     /// The root angle ᾱ_g0 [rad] at which the mean lift is `lift` [ρSv²]
@@ -332,6 +374,9 @@ const SECANT_STEPS: usize = 12;
 /// Where the bracket of [`Flight::trim_general`] starts when the quadratic
 /// fit has no root [rad].
 const FIT_FAILED_START: f64 = 0.1;
+
+/// Broyden steps of the corrected free trim at most.
+const JOINT_STEPS: usize = 30;
 
 /// Secant steps of the corrected free trim's root angle at most.
 const LIFT_STEPS: usize = 30;

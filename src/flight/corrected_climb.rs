@@ -23,6 +23,7 @@ use super::climb::{Climb, Limit};
 use super::corrected::checked_root_angle;
 use super::{Flight, Mode};
 use crate::corrections::{self, tethered::Tethered, Setup};
+use crate::solve::{self, Jacobian};
 use crate::wingbeat::FLAP_AMPLITUDE_MAX;
 
 /// Broyden steps of one limit's solve at most.
@@ -46,8 +47,26 @@ pub(super) struct AtSpeed<'a> {
     guess: Cell<f64>,
 }
 
-/// A solution (γ, Φ) [rad], the residuals there and the last Jacobian.
-type Solution = ((f64, f64), State, [[f64; 2]; 2]);
+/// A trim point: climb angle γ, flap amplitude Φ and mean root angle
+/// ᾱ_g0 [rad] (NaN where not known: the start then takes the lift's).
+#[derive(Debug, Clone, Copy)]
+struct Point {
+    g: f64,
+    phi: f64,
+    a: f64,
+}
+
+/// The last Jacobian of a solve: over (γ, Φ) in tethered flight, where the
+/// root angle is solved exactly at each Φ, and over (γ, ᾱ_g0, Φ) in free
+/// flight, where the lift is a third equation.
+#[derive(Debug, Clone, Copy)]
+enum Jac {
+    Tethered(Jacobian<2>),
+    Free(Jacobian<3>),
+}
+
+/// A solution, the residuals there and the last Jacobian.
+type Solution = (Point, State, Jac);
 
 /// The trim equations' residuals at (γ, Φ).
 #[derive(Debug, Clone, Copy)]
@@ -69,25 +88,30 @@ impl State {
     }
 }
 
-/// Where the corrected climbs along a grid start: the last solution
-/// (speed [m/s], γ [rad], Φ [rad]), its Jacobian and its limit.
+/// Where the corrected climbs along a grid start: the last solutions
+/// (speed [m/s] and point), the last Jacobian and limit.
 #[derive(Debug, Clone, Copy, Default)]
 pub(super) struct CorrectedStart {
-    last: Option<(f64, f64, f64)>,
-    before: Option<(f64, f64, f64)>,
-    jacobian: Option<[[f64; 2]; 2]>,
+    last: Option<(f64, Point)>,
+    before: Option<(f64, Point)>,
+    jacobian: Option<Jac>,
     limit: Option<Limit>,
 }
 
 impl CorrectedStart {
-    /// (γ, Φ) at v on a line through the last two solutions.
-    fn predict(&self, v: f64) -> Option<(f64, f64)> {
+    /// The point at v on a line through the last two solutions.
+    fn predict(&self, v: f64) -> Option<Point> {
         match (self.last, self.before) {
-            (Some((v1, g1, p1)), Some((v0, g0, p0))) if v1 != v0 => {
+            (Some((v1, p1)), Some((v0, p0))) if v1 != v0 => {
                 let s = (v - v1) / (v1 - v0);
-                Some((g1 + (g1 - g0) * s, p1 + (p1 - p0) * s))
+                let line = |x1: f64, x0: f64| x1 + (x1 - x0) * s;
+                Some(Point {
+                    g: line(p1.g, p0.g),
+                    phi: line(p1.phi, p0.phi),
+                    a: line(p1.a, p0.a),
+                })
             }
-            (Some((_, g, p)), _) => Some((g, p)),
+            (Some((_, p)), _) => Some(p),
             _ => None,
         }
     }
@@ -136,7 +160,6 @@ impl<'a> AtSpeed<'a> {
         }
         let (lift, thrust) = f.requirements(self.v, g);
         let alpha0 = f.mean_alpha0(lift);
-        let rho_sv3 = f.density * f.one_wing * self.v.powi(3);
         let start = if self.guess.get().is_finite() {
             self.guess.get()
         } else {
@@ -162,9 +185,18 @@ impl<'a> AtSpeed<'a> {
                 (c.mean.thrust, c.mean.power, c.max_section_lift)
             }
         };
+        self.state_of(mean_thrust - thrust, power, cl)
+    }
+
+    /// The residuals of a trim of thrust residual `thrust` [ρSv²], mean
+    /// power `power` [ρSv³] and largest section lift `cl` [-]; None if one
+    /// is not finite.
+    fn state_of(&self, thrust: f64, power: f64, cl: f64) -> Option<State> {
+        let f = self.flight;
+        let rho_sv3 = f.density * f.one_wing * self.v.powi(3);
         let pa = f.bird.power_available_w.max(1e-12);
         let s = State {
-            thrust: mean_thrust - thrust,
+            thrust,
             power: (2.0 * power * rho_sv3 - pa) / pa,
             stall: cl / f.bird.max_lift_coefficient - 1.0,
         };
@@ -198,61 +230,81 @@ impl<'a> AtSpeed<'a> {
         }
     }
 
-    /// The (γ, Φ) where `limit` binds, by Broyden's method from (γ, Φ) =
-    /// `x` and Jacobian `jac` (by finite differences if None); the
+    /// Where `limit` binds, by Broyden's method from `x` and the Jacobian
+    /// `jac` (by finite differences if None or of the other mode): the
     /// solution, the state there and the last Jacobian, or None if the
-    /// solve fails.
-    fn solve(&self, limit: Limit, x: (f64, f64), jac: Option<[[f64; 2]; 2]>) -> Option<Solution> {
-        let residual = |s: &State| [s.thrust, s.limit(limit)];
-        let (mut g, mut phi) = x;
-        let mut s = self.state(g, phi)?;
-        let mut f = residual(&s);
-        let mut j = match jac {
-            Some(j) => j,
-            None => {
-                let (dg, dp) = (FD_STEP * g.abs().max(1e-2), FD_STEP * phi);
-                let fg = residual(&self.state(g + dg, phi)?);
-                let fp = residual(&self.state(g, phi + dp)?);
-                [
-                    [(fg[0] - f[0]) / dg, (fp[0] - f[0]) / dp],
-                    [(fg[1] - f[1]) / dg, (fp[1] - f[1]) / dp],
-                ]
+    /// solve fails. Tethered, over (γ, Φ), the root angle solved at each Φ
+    /// by the closed form's cubic; free, over (γ, ᾱ_g0, Φ) with the lift as
+    /// a third equation, one cycle analysis a step.
+    fn solve(&self, limit: Limit, x: Point, jac: Option<Jac>) -> Option<Solution> {
+        let last = Cell::new(None);
+        let g_ok = |g: f64| g.abs() < super::climb::GAMMA_MAX;
+        let (h_g, h_phi) = (FD_STEP * x.g.abs().max(1e-2), FD_STEP * x.phi);
+        let tol_g = |g: f64| STEP_TOL * g.abs().max(1e-3);
+        match (&self.setup, &self.tethered) {
+            (Some(setup), None) => {
+                let f = self.flight;
+                let a0 = if x.a.is_finite() {
+                    x.a
+                } else {
+                    f.mean_alpha0(f.requirements(self.v, x.g).0)
+                };
+                let residual = |[g, a, phi]: [f64; 3]| {
+                    if !(g_ok(g) && phi > 0.0 && phi <= FLAP_AMPLITUDE_MAX) {
+                        return None;
+                    }
+                    checked_root_angle(a).ok()?;
+                    let (lift, thrust) = f.requirements(self.v, g);
+                    let kin = f.flown(self.omega, a, phi);
+                    let c = setup.analyse_weighted(&f.wing, &kin, &setup.weight(&kin.flap_angle));
+                    let s =
+                        self.state_of(c.mean.thrust - thrust, c.mean.power, c.max_section_lift)?;
+                    last.set(Some(s));
+                    Some([c.mean.lift - lift, s.thrust, s.limit(limit)])
+                };
+                let jac = match jac {
+                    Some(Jac::Free(j)) => Some(j),
+                    _ => None,
+                };
+                let tol =
+                    |[g, a, phi]: [f64; 3]| [tol_g(g), STEP_TOL * (1.0 + a.abs()), STEP_TOL * phi];
+                let h = [h_g, FD_STEP, h_phi];
+                let (r, j) = solve::broyden(residual, [x.g, a0, x.phi], jac, h, tol, STEPS)?;
+                let p = Point {
+                    g: r[0],
+                    a: r[1],
+                    phi: r[2],
+                };
+                Some((p, last.get()?, Jac::Free(j)))
             }
-        };
-        for _ in 0..STEPS {
-            let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
-            if !(det.is_finite() && det != 0.0) {
-                return None;
-            }
-            let dg = -(j[1][1] * f[0] - j[0][1] * f[1]) / det;
-            let dp = -(j[0][0] * f[1] - j[1][0] * f[0]) / det;
-            if !(dg.is_finite() && dp.is_finite()) {
-                return None;
-            }
-            let (gn, pn) = (g + dg, phi + dp);
-            if gn.abs() >= super::climb::GAMMA_MAX || gn.is_nan() {
-                return None;
-            }
-            let sn = self.state(gn, pn)?;
-            let fnew = residual(&sn);
-            // Broyden's update: J += (Δf − J·Δx)·Δxᵀ/(Δx·Δx).
-            let dd = dg * dg + dp * dp;
-            for r in 0..2 {
-                let u = (fnew[r] - f[r]) - (j[r][0] * dg + j[r][1] * dp);
-                j[r][0] += u * dg / dd;
-                j[r][1] += u * dp / dd;
-            }
-            (g, phi, s, f) = (gn, pn, sn, fnew);
-            if dg.abs() <= STEP_TOL * g.abs().max(1e-3) && dp.abs() <= STEP_TOL * phi {
-                return Some(((g, phi), s, j));
+            _ => {
+                let residual = |[g, phi]: [f64; 2]| {
+                    if !g_ok(g) {
+                        return None;
+                    }
+                    let s = self.state(g, phi)?;
+                    last.set(Some(s));
+                    Some([s.thrust, s.limit(limit)])
+                };
+                let jac = match jac {
+                    Some(Jac::Tethered(j)) => Some(j),
+                    _ => None,
+                };
+                let tol = |[g, phi]: [f64; 2]| [tol_g(g), STEP_TOL * phi];
+                let (r, j) = solve::broyden(residual, [x.g, x.phi], jac, [h_g, h_phi], tol, STEPS)?;
+                let p = Point {
+                    g: r[0],
+                    phi: r[1],
+                    a: self.guess.get(),
+                };
+                Some((p, last.get()?, Jac::Tethered(j)))
             }
         }
-        None
     }
 
-    /// The climb from (γ, Φ) = `x` with the limit `first` tried first, or
-    /// None (the caller then searches). Updates `start`.
-    fn climb(&self, x: (f64, f64), first: Limit, start: &mut CorrectedStart) -> Option<Climb> {
+    /// The climb from `x` with the limit `first` tried first, or None (the
+    /// caller then searches). Updates `start`.
+    fn climb(&self, x: Point, first: Limit, start: &mut CorrectedStart) -> Option<Climb> {
         let other = |l: Limit| {
             if l == Limit::Stall {
                 Limit::Power
@@ -266,7 +318,8 @@ impl<'a> AtSpeed<'a> {
             // The trim's root is where the thrust rises with Φ (the
             // smallest amplitude that gives the thrust; past the largest
             // thrust a second root falls back): checked by a difference.
-            let below = self.state(sol.0, sol.1 * (1.0 - FD_STEP))?;
+            self.guess.set(sol.a);
+            let below = self.state(sol.g, sol.phi * (1.0 - FD_STEP))?;
             if below.thrust >= s.thrust {
                 return None;
             }
@@ -275,9 +328,9 @@ impl<'a> AtSpeed<'a> {
             // first estimate (else this is a root the trim never reaches,
             // e.g. below the glide, where no flapping is needed).
             if s.limit(other(limit)) <= 0.0 {
-                self.first_estimate(sol.0).ok()?;
+                self.first_estimate(sol.g).ok()?;
                 start.before = start.last;
-                start.last = Some((self.v, sol.0, sol.1));
+                start.last = Some((self.v, sol));
                 start.jacobian = Some(j);
                 start.limit = Some(limit);
                 // The binding limit as `Flight::classify_from` names it.
@@ -287,8 +340,8 @@ impl<'a> AtSpeed<'a> {
                     Limit::Stall
                 };
                 return Some(Climb {
-                    rate: self.v * sol.0.sin(),
-                    angle: sol.0,
+                    rate: self.v * sol.g.sin(),
+                    angle: sol.g,
                     limited_by,
                 });
             }
@@ -321,7 +374,12 @@ impl Flight {
                     (thrust - self.glide_thrust(self.mean_alpha0(lift))) / self.tethered.thrust;
                 let phi = rate2.max(0.0).sqrt() / at.omega;
                 start.jacobian = None;
-                ((g_t, phi), limit_t)
+                let x = Point {
+                    g: g_t,
+                    phi,
+                    a: f64::NAN,
+                };
+                (x, limit_t)
             }
         };
         let c = at.climb(x, first, start);
