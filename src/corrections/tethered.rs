@@ -58,8 +58,13 @@ pub struct Tethered {
     power_qs: f64,
 }
 
-/// Secant steps of [`Tethered::root_angle`] at most.
+/// Newton steps of [`Tethered::root_angle`] at most.
 const ROOT_STEPS: usize = 30;
+/// Cells of ±π/2 searched for the lift cubic's roots where Newton's method
+/// fails (a cell that holds two roots, both next to the cubic's extremum,
+/// shows no sign change: there the lift is at the edge of the cubic's
+/// reach, within 0.05 rad of its largest).
+const SCAN_CELLS: usize = 64;
 
 impl Tethered {
     /// Set up for dimensionless frequency ω, twist ratio κ, mean twist
@@ -204,9 +209,9 @@ impl Tethered {
     }
 
     /// [`Tethered::root_angle`] with the set-up of this Φ: Newton's method
-    /// on the lift's cubic in ᾱ_g0 from `guess`, the secant on the full
-    /// lift if that fails; NaN if neither converges (no root angle gives
-    /// the lift).
+    /// on the lift's cubic in ᾱ_g0 from `guess`, the cubic's bracketed
+    /// roots if that fails; NaN if the cubic has no root within ±π/2 (no
+    /// root angle gives the lift).
     pub fn root_angle_with(&self, lift: f64, guess: f64, amp: &Amplitude) -> f64 {
         let l = amp.lift;
         let mut x = guess;
@@ -222,30 +227,18 @@ impl Tethered {
                 return x;
             }
         }
-        self.root_angle_secant(lift, guess, amp)
-    }
-
-    /// The secant method on the full lift (the fallback).
-    fn root_angle_secant(&self, lift: f64, guess: f64, amp: &Amplitude) -> f64 {
-        let at = |a: f64| self.lift_with(&Self::kin_at(a, amp), &amp.weight) - lift;
-        let (mut x0, mut x1) = (guess, guess * (1.0 + 1e-3) + 1e-6);
-        let mut f0 = at(x0);
-        for _ in 0..ROOT_STEPS {
-            let f1 = at(x1);
-            let step = if f1 == f0 {
-                0.0
-            } else {
-                -f1 * (x1 - x0) / (f1 - f0)
-            };
-            if !step.is_finite() || step.abs() <= 1e-13 * (1.0 + x1.abs()) {
-                return x1 + if step.is_finite() { step } else { 0.0 };
-            }
-            (x0, f0) = (x1, f1);
-            x1 += step;
-        }
-        // Not converged: the lift is out of reach (beyond the cubic's
-        // largest value).
-        f64::NAN
+        // Newton's method failed (a step not finite, or no convergence):
+        // the roots of the cubic on ±π/2 by its sign changes on a grid, the
+        // one nearest `guess` refined in its bracket; NaN where there is
+        // none (the lift is beyond the cubic's reach).
+        let p = |x: f64| l[0] + x * (l[1] + x * (l[2] + x * l[3])) - lift;
+        let m = crate::lifting_line::ANGLE_MAX;
+        let edge = |k: usize| -m + 2.0 * m * k as f64 / SCAN_CELLS as f64;
+        (0..SCAN_CELLS)
+            .filter(|&k| p(edge(k)) * p(edge(k + 1)) <= 0.0)
+            .filter_map(|k| crate::solve::root(p, edge(k), edge(k + 1), 1e-15))
+            .min_by(|x, y| (x - guess).abs().total_cmp(&(y - guess).abs()))
+            .unwrap_or(f64::NAN)
     }
 
     /// The cycle means at mean root angle a = ᾱ_g0 [rad] and flap
