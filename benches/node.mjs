@@ -53,6 +53,15 @@ report("free-flight trim, one speed (with setup)", time(() => fl.trim({ bird, wi
 // the real-bird parts (Reynolds drag, chemical power, flyable flags).
 const paper = { ...bird, profileDragCoefficient: 0.02, profileDragLiftFactor: 0, powerAvailableW: 6.035 };
 report("flightPerformance, 1000 speeds, paper's bird", time(() => fl.flightPerformance({ bird: paper, wingbeat, speeds: grid(1000) })));
+// The corrected model (issue #12) against the paper's, on the rock pigeon
+// preset and the default 200 speeds (the page's case).
+const pigeon = { bird: { preset: "rock_pigeon" }, wingbeat: { twistRatio: 0.5 } };
+for (const mode of ["tethered", "free"]) {
+  for (const model of ["paper", "corrected"]) {
+    report(`flightPerformance, rock pigeon, ${mode}, ${model}`, time(() => fl.flightPerformance({ ...pigeon, mode, model })));
+  }
+}
+report("twistStudy, 7 twist ratios, corrected, tethered", time(() => fl.twistStudy({ ...pigeon, twistRatios: kappas.slice(0, 7), model: "corrected" })));
 report("range on 50 g of fat (81 best-speed solves)", time(() => fl.range({ bird: { ...bird, massKg: 0.405, fatMassKg: 0.05 }, wingbeat })));
 report("comparePowerCurves, 3 models x 200 speeds", time(() => fl.comparePowerCurves({ bird, wingbeat })));
 const input = { aspectRatio: 8, omega: 0.5, flapAmplitude: 0.2, twistRatio: 0, meanRootTwist: 0.05, chordwisePanels: 8, spanwisePanels: 40, stepsPerCycle: 40, cycles: 4 };
@@ -98,4 +107,7 @@ ratio("afpt computeFlappingPower / flightPerformance, 100 speeds, jackdaw", afpt
 ratio("afpt computeFlappingPower / flightPerformance, 1000 speeds, jackdaw", afpt["1000"].s / times["flightPerformance, 1000 speeds (jackdaw)"], `afpt ${afpt["1000"].how}; goal ≥ 2e4`);
 ratio("flightPerformance 1000 speeds / goal 0.5 ms", times["flightPerformance, 1000 speeds + envelope"] / 5e-4, "goal ≤ 1");
 ratio("flightPerformance 1000 speeds, free / tethered", times["flightPerformance, 1000 speeds, free flight"] / times["flightPerformance, 1000 speeds + envelope"], "goal ≤ 4");
+for (const mode of ["tethered", "free"]) {
+  ratio(`flightPerformance, rock pigeon, ${mode}: corrected / paper`, times[`flightPerformance, rock pigeon, ${mode}, corrected`] / times[`flightPerformance, rock pigeon, ${mode}, paper`], "goal ≤ 2 (issue #12; not met)");
+}
 ratio("PteraSoftware 5.1.0 / vlmWingbeat, PteraSoftware case, exact", 65.7 / times["vlmWingbeat PteraSoftware case, exact (once)"], "PteraSoftware's 65.7 s recorded on this machine 2026-12-16; goal ≥ 50 natively, see cargo bench --bench vlm");

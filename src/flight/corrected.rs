@@ -14,9 +14,11 @@ impl Flight {
     /// ⟨T⟩ is fitted as a quadratic in Φ from three cycles (exact for the
     /// paper's model, where it is quadratic). For the corrected model the
     /// mean lift also depends on Φ (the flap tilts it, by about Φ²/4) and
-    /// ⟨T⟩ is quadratic only to leading order: ᾱ_g0 is then solved exactly
-    /// at each Φ (the lift is linear in it) and Φ by the secant method from
-    /// the fit's root.
+    /// ⟨T⟩ is quadratic only to leading order: lift and thrust are then
+    /// solved together for (ᾱ_g0, Φ) from the fit's root by Broyden's
+    /// method, and where that fails Φ by the secant method with ᾱ_g0
+    /// solved at each Φ (the lift is a cubic in it); where the fit has no
+    /// root, a bracket on Φ.
     pub(super) fn trim_general(
         &self,
         omega: f64,

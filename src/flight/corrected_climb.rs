@@ -9,6 +9,8 @@
 //! - ⟨T⟩(γ, Φ) = need(γ), the root angle set by the lift W·cos γ at each Φ;
 //! - the limit's relative excess (power or stall) = 0.
 //!
+//! In free flight the lift is a third equation, in (γ, ᾱ_g0, Φ), so that
+//! each step is one cycle analysis (no root-angle solve).
 //! Broyden's (1965) method solves them from the last speed's solution and
 //! Jacobian, so that along a grid a climb costs three to six cycle means.
 //! At the root both equations hold, so the angle is the root of the
