@@ -158,6 +158,16 @@ pub fn minimise_on_values(
     Some(if f(x).is_finite() { x } else { grid[k] })
 }
 
+/// The secant step from the points (x0, f0) and (x1, f1) to the root of
+/// the line through them, −f1·(x1 − x0)/(f1 − f0); 0 where f1 = f0.
+pub fn secant_step((x0, f0): (f64, f64), (x1, f1): (f64, f64)) -> f64 {
+    if f1 == f0 {
+        0.0
+    } else {
+        -f1 * (x1 - x0) / (f1 - f0)
+    }
+}
+
 /// An N × N Jacobian, rows the equations and columns the unknowns.
 pub type Jacobian<const N: usize> = [[f64; N]; N];
 

@@ -4,6 +4,7 @@
 use super::trim::{amplitude_for, NoTrim};
 use super::Flight;
 use crate::corrections;
+use crate::solve;
 use crate::wingbeat;
 
 impl Flight {
@@ -85,11 +86,7 @@ impl Flight {
         for _ in 0..ITERATIONS {
             let (a, c) = at(p1);
             let f1 = c.mean.thrust - thrust;
-            let step = if f1 == f0 {
-                0.0
-            } else {
-                -f1 * (p1 - p0) / (f1 - f0)
-            };
+            let step = solve::secant_step((p0, f0), (p1, f1));
             if !step.is_finite() {
                 break;
             }
@@ -155,7 +152,7 @@ impl Flight {
         };
         let h = [1e-6, 1e-6 * phi0];
         let tol = |[a, phi]: [f64; 2]| [1e-13 * (1.0 + a.abs()), 1e-13 * phi];
-        crate::solve::broyden(residual, [alpha0, phi0], None, h, tol, JOINT_STEPS)?;
+        solve::broyden(residual, [alpha0, phi0], None, h, tol, JOINT_STEPS)?;
         last.into_inner()
     }
 
@@ -213,11 +210,7 @@ impl Flight {
                 let mut converged = false;
                 for _ in 0..LIFT_STEPS {
                     let f1 = residual(&k1);
-                    let step = if f1 == f0 {
-                        0.0
-                    } else {
-                        -f1 * (a1 - a0) / (f1 - f0)
-                    };
+                    let step = solve::secant_step((a0, f0), (a1, f1));
                     if !step.is_finite() {
                         break;
                     }
@@ -303,11 +296,7 @@ impl Flight {
         let (_, _, mut f0) = at(x0);
         for _ in 0..SECANT_STEPS {
             let (a, m, f1) = at(x1);
-            let step = if f1 == f0 {
-                0.0
-            } else {
-                -f1 * (x1 - x0) / (f1 - f0)
-            };
+            let step = solve::secant_step((x0, f0), (x1, f1));
             if !step.is_finite() {
                 break;
             }
@@ -353,7 +342,7 @@ fn bracketed_amplitude(mut excess: impl FnMut(f64) -> f64, start: f64) -> Result
         lo = hi;
         hi = (1.5 * hi).min(wingbeat::FLAP_AMPLITUDE_MAX);
     }
-    crate::solve::root(excess, lo, hi, 1e-13).ok_or(NoTrim::NoThrust)
+    solve::root(excess, lo, hi, 1e-13).ok_or(NoTrim::NoThrust)
 }
 
 /// The corrected trim's root angle, if one was found (NaN: none gives the
