@@ -236,13 +236,16 @@ pub fn broyden<const N: usize>(
         let d = linear_solve(j, fx.map(|v| -v))?;
         let next: [f64; N] = std::array::from_fn(|k| x[k] + d[k]);
         let fn_ = eval(next)?;
-        // Broyden's update: J += (Δf − J·Δx)·Δxᵀ/(Δx·Δx).
+        // Broyden's update: J += (Δf − J·Δx)·Δxᵀ/(Δx·Δx) (none for a zero
+        // step, where f already vanished).
         let dd: f64 = d.iter().map(|v| v * v).sum();
-        for r in 0..N {
-            let jd: f64 = (0..N).map(|k| j[r][k] * d[k]).sum();
-            let u = (fn_[r] - fx[r]) - jd;
-            for k in 0..N {
-                j[r][k] += u * d[k] / dd;
+        if dd > 0.0 {
+            for (row, (fr, f0)) in j.iter_mut().zip(fn_.iter().zip(&fx)) {
+                let jd: f64 = row.iter().zip(&d).map(|(a, b)| a * b).sum();
+                let u = (fr - f0) - jd;
+                for (a, dk) in row.iter_mut().zip(&d) {
+                    *a += u * dk / dd;
+                }
             }
         }
         (x, fx) = (next, fn_);
