@@ -15,6 +15,12 @@ type Need = (f64, f64, f64, f64);
 pub(super) const GAMMA_MAX: f64 = 1.4;
 /// Relative tolerance of the solved climb angles.
 const ANGLE_TOL: f64 = 1e-11;
+/// The closed form's glide stall excess beyond which the corrected model's
+/// glide is taken to stall as well [-]: the two glides' lifts W·cos γ
+/// differ by under 2 % for glide angles within 0.05 rad of each other (an
+/// assumption, checked by `corrected_climb`'s tests), and the corrected
+/// root angle is the larger.
+pub(super) const GLIDE_STALL_MARGIN: f64 = 0.05;
 
 impl Flight {
     /// The glide angle at speed v (≤ 0): where no flapping is needed.
@@ -24,6 +30,18 @@ impl Flight {
             thrust - self.glide_thrust(self.mean_alpha0(lift))
         };
         solve::root(excess, -GAMMA_MAX, 0.0, ANGLE_TOL)
+    }
+
+    /// The stall excess of the closed form's glide at speed v: its largest
+    /// section lift over c_l,max, minus 1 [-]; None where there is no glide.
+    pub(super) fn glide_stall_excess(&self, v: f64) -> Option<f64> {
+        let g = self.glide_angle(v)?;
+        let a0 = self.mean_alpha0(self.requirements(v, g).0);
+        let cl = self
+            .tethered
+            .section_lift
+            .largest(a0, self.stroke.mean_twist_gradient, 0.0);
+        Some(cl / self.bird.max_lift_coefficient - 1.0)
     }
 
     /// Largest sustained climb at speed v: rate [m/s], angle [rad], and which
@@ -208,6 +226,19 @@ impl Flight {
     /// are close); the whole bracket where that fails.
     fn climb_free(&self, v: f64, start: &mut ClimbStart) -> Option<Climb> {
         let Some(tethered) = self.climb_tethered(v, start) else {
+            // The corrected glide needs a larger root angle than the closed
+            // form's (the third-order angle terms and the flap's tilt take
+            // lift): where the closed form's glide stalls by a margin, the
+            // corrected one stalls too, and there is no climb (tested
+            // against the search).
+            let corrected = !self.model.is_quadratic();
+            if corrected
+                && self
+                    .glide_stall_excess(v)
+                    .is_some_and(|e| e > GLIDE_STALL_MARGIN)
+            {
+                return None;
+            }
             return self.climb_general(v);
         };
         // Without flapping the body does not move: the free glide is the

@@ -459,4 +459,32 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn a_clearly_stalled_closed_form_glide_means_no_corrected_climb() {
+        // Where the closed form's glide stalls by more than the margin, the
+        // corrected model's search on full trims finds no climb either (at
+        // the slow end of the speeds, where the shortcut is taken).
+        let mut checked = 0;
+        for mode in [Mode::Tethered, Mode::Free] {
+            for kappa in [0.0, 0.5, 0.9] {
+                let f = Flight::new(pigeon(), stroke(kappa), 1.225, mode)
+                    .unwrap()
+                    .with_model(Model::Corrected(Corrections::ALL))
+                    .unwrap();
+                for k in 0..30 {
+                    let v = 2.0 + 0.2 * k as f64;
+                    let stalled = f
+                        .glide_stall_excess(v)
+                        .is_some_and(|e| e > super::super::climb::GLIDE_STALL_MARGIN);
+                    if stalled {
+                        checked += 1;
+                        assert_eq!(f.climb_general(v), None, "{mode:?} κ={kappa} v={v}");
+                        assert_eq!(f.climb(v), None, "{mode:?} κ={kappa} v={v}");
+                    }
+                }
+            }
+        }
+        assert!(checked >= 30, "{checked}");
+    }
 }
