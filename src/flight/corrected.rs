@@ -38,6 +38,17 @@ impl Flight {
                 built.as_ref()
             }
         };
+        // As in the tethered corrected trim: the corrections raise the
+        // amplitude (the lag costs thrust; the body's response changes it
+        // by well under a percent), so where the quasi-steady tethered
+        // closed form needs more than π there is no trim either.
+        if !self.model.is_quadratic() {
+            if let Err(e @ NoTrim::Amplitude(_)) =
+                self.quasi_steady_amplitude(omega, alpha0, thrust)
+            {
+                return Err(e);
+            }
+        }
         let fitted = self.fitted_amplitude(omega, alpha0, thrust, setup);
         if self.model.is_quadratic() {
             let phi = fitted?;

@@ -217,18 +217,26 @@ impl<'a> AtSpeed<'a> {
         let alpha0 = f.mean_alpha0(lift);
         match f.mode {
             Mode::Tethered => f.quasi_steady_amplitude(self.omega, alpha0, thrust),
-            Mode::Free => f
-                .fitted_amplitude(self.omega, alpha0, thrust, self.setup.as_ref())
-                .or_else(|_| {
-                    // `Flight::trim_general` then brackets from Φ = 0,
-                    // where the thrust must fall short.
-                    let (_, c) = f.free_at(self.omega, alpha0, lift, 0.0, self.setup.as_ref());
-                    if c.mean.thrust < thrust {
-                        Ok(0.0)
-                    } else {
-                        Err(super::NoTrim::SteeperThanGlide)
-                    }
-                }),
+            Mode::Free => {
+                // As `Flight::trim_general`: no trim past the quasi-steady
+                // amplitude limit, then the fit, then a bracket from Φ = 0,
+                // where the thrust must fall short.
+                if let Err(e @ super::NoTrim::Amplitude(_)) =
+                    f.quasi_steady_amplitude(self.omega, alpha0, thrust)
+                {
+                    return Err(e);
+                }
+                let setup = self.setup.as_ref();
+                f.fitted_amplitude(self.omega, alpha0, thrust, setup)
+                    .or_else(|_| {
+                        let (_, c) = f.free_at(self.omega, alpha0, lift, 0.0, setup);
+                        if c.mean.thrust < thrust {
+                            Ok(0.0)
+                        } else {
+                            Err(super::NoTrim::SteeperThanGlide)
+                        }
+                    })
+            }
         }
     }
 
