@@ -194,6 +194,7 @@ fn corrected(finite_chord: bool, finite_amplitude: bool, shed_wake: bool) -> Mod
         finite_chord,
         finite_amplitude,
         shed_wake,
+        pitch_rate: false,
     })
 }
 

@@ -15,7 +15,10 @@
 //!
 //! Loads (units A/2 in front, as in `lifting_line::build_forms`):
 //! - lift L = (A/2)·π·⟨a_1·cos ϕ⟩ (finite_amplitude eq. for the tilt);
-//! - power P = (A/2)·⟨ϕ'·∫Γy dy − h'·∫Γ dy⟩ (exact in ϕ);
+//! - power P = (A/2)·⟨ϕ'·∫Γy dy − h'·∫Γ dy⟩ (exact in ϕ), plus with the
+//!   pitch-rate correction Theodorsen's non-circulatory power of the
+//!   twisting sections (`pitch_rate::noncirculatory_power`; its
+//!   three-quarter-chord angle is one more drive of the modes);
 //! - drag D = (A/2)·⟨cos ϕ·∫Γδ dy⟩, the induced drag with the shed wake's
 //!   energy, and thrust T = P − D (the energy identity, kept).
 //!
@@ -30,6 +33,7 @@
 use std::f64::consts::PI;
 
 use super::finite_amplitude::{self, Weight, WeightForm};
+use super::pitch_rate;
 use super::shed_wake::{self, LAGGED_MODES};
 use super::{Complex, Corrections};
 use crate::lifting_line::{var, Wing};
@@ -52,7 +56,28 @@ pub(super) struct Core {
     induced: [[f64; 2]; 2],
     /// Per lagged mode: A_n, c_n, I_1n and the shapes of y⁰…y³.
     modes: [(f64, f64, f64, [f64; 4]); LAGGED_MODES],
+    /// Per lagged mode: the pitch-rate shapes of sinθ and sinθ·|y|
+    /// (`pitch_rate::shape`).
+    pitch_shapes: [[f64; 2]; LAGGED_MODES],
     finite_amplitude: bool,
+    pitch_rate: bool,
+}
+
+/// The drives' terms beyond the paper's α0 + α1·y.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct Extra {
+    /// The third-order angle terms, coefficients of y⁰…y³ [rad]
+    /// (`finite_amplitude::exact_angle_terms`).
+    pub(super) angle: Option<[Signal; 4]>,
+    /// The pitch-rate terms, coefficients of sinθ and sinθ·|y| [rad]
+    /// (`pitch_rate::terms`).
+    pub(super) pitch: Option<[Signal; 2]>,
+}
+
+impl Extra {
+    fn is_some(&self) -> bool {
+        self.angle.is_some() || self.pitch.is_some()
+    }
 }
 
 /// The corrected parts of the cycle means.
@@ -132,17 +157,22 @@ impl Core {
                 [d[ALPHA1][ALPHA0], d[ALPHA1][ALPHA1]],
             ],
             modes,
+            pitch_shapes: std::array::from_fn(|m| {
+                let n = 2 * m as u32 + 1;
+                [pitch_rate::shape(0, n), pitch_rate::shape(1, n)]
+            }),
             finite_amplitude: c.finite_amplitude,
+            pitch_rate: c.pitch_rate,
         }
     }
 
     /// The drives of the modes: δ_n1·α0 + c_n·α1 (linear) and with the
-    /// third-order terms of the exact normal wash (`extra`, the
-    /// coefficients of y⁰…y³).
+    /// third-order terms of the exact normal wash (`extra.angle`, the
+    /// coefficients of y⁰…y³) and the pitch rate (`extra.pitch`).
     fn drives(
         &self,
         u: &[Signal; var::LEN],
-        extra: Option<&[Signal; 4]>,
+        extra: &Extra,
     ) -> ([Signal; LAGGED_MODES], [Signal; LAGGED_MODES]) {
         let linear: [Signal; LAGGED_MODES] = std::array::from_fn(|m| {
             let delta_n1 = if m == 0 { 1.0 } else { 0.0 };
@@ -150,9 +180,14 @@ impl Core {
         });
         let drive = std::array::from_fn(|m| {
             let mut d = linear[m];
-            if let Some(e) = extra {
+            if let Some(e) = &extra.angle {
                 for (k, term) in e.iter().enumerate() {
                     d = d.combine(1.0, term, self.modes[m].3[k]);
+                }
+            }
+            if let Some(p) = &extra.pitch {
+                for (k, term) in p.iter().enumerate() {
+                    d = d.combine(1.0, term, self.pitch_shapes[m][k]);
                 }
             }
             d
@@ -208,25 +243,20 @@ impl Core {
         (self.modes[m].1, self.modes[m].3)
     }
 
+    /// The pitch-rate shapes of sinθ and sinθ·|y| of mode m.
+    pub(super) fn pitch_shapes(&self, m: usize) -> [f64; 2] {
+        self.pitch_shapes[m]
+    }
+
     /// The mean lift alone [ρSv²] (mode 1): (A/2)·π·⟨a_1·w⟩.
-    pub(super) fn lift(
-        &self,
-        u: &[Signal; var::LEN],
-        w: &impl Triple,
-        extra: Option<&[Signal; 4]>,
-    ) -> f64 {
+    pub(super) fn lift(&self, u: &[Signal; var::LEN], w: &impl Triple, extra: &Extra) -> f64 {
         let (_, drive) = self.drives(u, extra);
         self.lift_of_drives(&drive, w)
     }
 
     /// Lift, power change and drag for the load signals `u`, the weight
     /// cos ϕ (`w`, or 1) and the third-order angle terms (`extra`).
-    pub(super) fn parts(
-        &self,
-        u: &[Signal; var::LEN],
-        w: &impl Triple,
-        extra: Option<&[Signal; 4]>,
-    ) -> Parts {
+    pub(super) fn parts(&self, u: &[Signal; var::LEN], w: &impl Triple, extra: &Extra) -> Parts {
         use var::*;
         let (i0, i1) = (ALPHA0, ALPHA1);
         let mut drag = 0.0;
@@ -259,6 +289,11 @@ impl Core {
                     * (ad - 0.5 * self.ae * aa - n as f64 * w.mean_product(&qs_linear, &qs_linear));
             }
         }
+        if let Some(p) = &extra.pitch {
+            // Theodorsen's non-circulatory power of the twisting sections
+            // (the circulatory part is in the drives).
+            power_change += pitch_rate::noncirculatory_power(p, &u[FLAP_RATE], &u[HEAVE_RATE]);
+        }
         Parts {
             lift,
             power_change,
@@ -276,11 +311,23 @@ impl Core {
         }
     }
 
-    /// The third-order angle terms of `kin`, or None without the finite-
-    /// amplitude correction.
-    pub(super) fn extra(&self, kin: &Kinematics) -> Option<[Signal; 4]> {
-        self.finite_amplitude
-            .then(|| finite_amplitude::exact_angle_terms(kin))
+    /// The third-order angle terms of `kin` (None without the finite-
+    /// amplitude correction) and its pitch-rate terms (None without the
+    /// pitch-rate correction).
+    pub(super) fn extra(&self, kin: &Kinematics) -> Extra {
+        Extra {
+            angle: self
+                .finite_amplitude
+                .then(|| finite_amplitude::exact_angle_terms(kin)),
+            pitch: self.pitch_terms(kin),
+        }
+    }
+
+    /// The pitch-rate terms of `kin`, or None without the pitch-rate
+    /// correction.
+    pub(super) fn pitch_terms(&self, kin: &Kinematics) -> Option<[Signal; 2]> {
+        self.pitch_rate
+            .then(|| pitch_rate::terms(kin, 2.0 * self.half_a))
     }
 }
 
@@ -332,7 +379,7 @@ impl Setup {
     /// [`Setup::analyse_weighted`].
     pub fn lift_weighted(&self, kin: &Kinematics, w: &Weight) -> f64 {
         self.core
-            .lift(&kin.load_signals(), w, self.core.extra(kin).as_ref())
+            .lift(&kin.load_signals(), w, &self.core.extra(kin))
     }
 }
 
@@ -340,7 +387,7 @@ fn analyse_with(wing: &Wing, kin: &Kinematics, c: Corrections, core: &Core, w: &
     let mut cycle = wingbeat::analyse(wing, kin);
     let u = kin.load_signals();
     let extra = core.extra(kin);
-    let p = core.parts(&u, w, extra.as_ref());
+    let p = core.parts(&u, w, &extra);
     let mean = &mut cycle.mean;
     mean.lift = p.lift;
     mean.power += p.power_change;
@@ -381,6 +428,7 @@ mod tests {
             finite_chord: false,
             finite_amplitude,
             shed_wake,
+            pitch_rate: false,
         }
     }
 

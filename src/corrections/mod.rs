@@ -8,6 +8,8 @@
 //!   with the flap angle, exact in ϕ (vanishes as Φ, ϕ̄ → 0).
 //! - [`shed_wake`]: Theodorsen's (1935) lag of the circulation's harmonic
 //!   part inside the lifting line (vanishes as ω → 0).
+//! - [`pitch_rate`]: Theodorsen's (1935) three-quarter-chord angle of the
+//!   twist rate (vanishes as ω → 0).
 //!
 //! Signals are a mean plus harmonics, so each correction keeps every cycle
 //! mean in closed form: a complex factor on each harmonic of the Fourier
@@ -21,6 +23,7 @@ mod complex;
 mod cycle;
 pub mod finite_amplitude;
 pub mod finite_chord;
+pub mod pitch_rate;
 pub mod shed_wake;
 pub mod tethered;
 
@@ -40,6 +43,8 @@ pub struct Corrections {
     pub finite_amplitude: bool,
     /// Theodorsen's lag of the circulation (the shed wake).
     pub shed_wake: bool,
+    /// The twist rate's angle at the three-quarter chord (Theodorsen 1935).
+    pub pitch_rate: bool,
 }
 
 impl Corrections {
@@ -48,6 +53,7 @@ impl Corrections {
         finite_chord: true,
         finite_amplitude: true,
         shed_wake: true,
+        pitch_rate: false,
     };
 }
 
@@ -100,6 +106,7 @@ impl Model {
                 finite_chord: false,
                 finite_amplitude: false,
                 shed_wake: false,
+                pitch_rate: false,
             },
             Model::Corrected(c) => *c,
         }
@@ -111,7 +118,7 @@ impl Model {
     /// correction alone.
     pub fn is_quadratic(&self) -> bool {
         let c = self.corrections();
-        !c.finite_amplitude && !c.shed_wake
+        !c.finite_amplitude && !c.shed_wake && !c.pitch_rate
     }
 }
 

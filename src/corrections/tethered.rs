@@ -6,7 +6,7 @@
 //!
 //! `tests` checks every mean against `cycle::analyse_corrected`.
 
-use super::cycle::Core;
+use super::cycle::{Core, Extra};
 use super::finite_amplitude::{product, WeightForm};
 use super::shed_wake::LAGGED_MODES;
 use super::Corrections;
@@ -41,6 +41,9 @@ pub struct Amplitude {
     g11: Signal,
     /// The y³ term −g1³/6 − g1²·ϕ'/2.
     cubic: Signal,
+    /// The pitch-rate terms (`pitch_rate::terms`; the root angle is
+    /// constant, so they do not depend on ᾱ_g0), or None without them.
+    pitch: Option<[Signal; 2]>,
 }
 
 /// The tethered standard wingbeat at one frequency, on one wing.
@@ -115,7 +118,7 @@ impl Tethered {
 
     fn lift_with(&self, kin: &Kinematics, w: &WeightForm) -> f64 {
         self.core
-            .lift(&kin.load_signals(), w, self.core.extra(kin).as_ref())
+            .lift(&kin.load_signals(), w, &self.core.extra(kin))
     }
 
     /// The mean root angle ᾱ_g0 [rad] at which one wing's mean lift is
@@ -134,14 +137,16 @@ impl Tethered {
         let (g1, rate) = (kin.twist_gradient, kin.flap_rate);
         let g11 = product(&g1, &g1);
         let cubic = product(&g11, &g1).combine(-1.0 / 6.0, &product(&g11, &rate), -0.5);
+        let pitch = self.core.pitch_terms(&kin);
         Amplitude {
             phi,
             weight,
             kin,
-            lift: self.lift_cubic(&kin, &g11, &cubic, &weight),
+            lift: self.lift_cubic(&kin, &g11, &cubic, pitch.as_ref(), &weight),
             g1_rate: g1.combine(1.0, &rate, 1.0),
             g11,
             cubic,
+            pitch,
         }
     }
 
@@ -149,12 +154,14 @@ impl Tethered {
     /// root angle a (exact: α0 = a enters the linear drive once and the
     /// third-order angle terms of `finite_amplitude` as −a³/6, −a²·α1/2 and
     /// a·(−g1²/2 − g1·ϕ'), with g1 the twist gradient and α1 = g1 + ϕ'),
-    /// for the kinematics `kin` at a = 0, with g1² and the y³ term `cubic`.
+    /// for the kinematics `kin` at a = 0, with g1² and the y³ term `cubic`;
+    /// the pitch-rate terms `pitch` (independent of a) join a⁰.
     fn lift_cubic(
         &self,
         kin: &Kinematics,
         g11: &Signal,
         cubic: &Signal,
+        pitch: Option<&[Signal; 2]>,
         w: &WeightForm,
     ) -> [f64; 4] {
         let (g1, rate) = (kin.twist_gradient, kin.flap_rate);
@@ -171,7 +178,16 @@ impl Tethered {
             let (cn, s) = self.core.mode_shapes(m);
             let first = if m == 0 { 1.0 } else { 0.0 };
             match p {
-                0 => alpha1.combine(cn, &r, fa * s[3]),
+                0 => {
+                    let mut d = alpha1.combine(cn, &r, fa * s[3]);
+                    if let Some(terms) = pitch {
+                        let ps = self.core.pitch_shapes(m);
+                        for (k, term) in terms.iter().enumerate() {
+                            d = d.combine(1.0, term, ps[k]);
+                        }
+                    }
+                    d
+                }
                 1 => Signal::constant(first).combine(1.0, &q, fa * s[2]),
                 2 => alpha1.combine(-0.5 * fa * s[1], &zero, 0.0),
                 _ => Signal::constant(-fa * s[0] / 6.0),
@@ -192,9 +208,10 @@ impl Tethered {
 
     /// `finite_amplitude::exact_angle_terms` at root angle a (the same
     /// numbers: with g0 = a constant, each product with it is a scaling),
-    /// or None without the finite-amplitude correction.
-    fn extra_at(&self, a: f64, amp: &Amplitude) -> Option<[Signal; 4]> {
-        self.finite_amplitude.then(|| {
+    /// or None without the finite-amplitude correction, with the pitch-rate
+    /// terms of `amp`.
+    fn extra_at(&self, a: f64, amp: &Amplitude) -> Extra {
+        let angle = self.finite_amplitude.then(|| {
             let zero = Signal::default();
             let scaled = |x: &Signal, c: f64| x.combine(c, &zero, 0.0);
             let rate = amp.kin.flap_rate;
@@ -205,7 +222,11 @@ impl Tethered {
                 scaled(&amp.g11, a).combine(-0.5, &product(&g01, &rate), -1.0),
                 amp.cubic,
             ]
-        })
+        });
+        Extra {
+            angle,
+            pitch: amp.pitch,
+        }
     }
 
     /// [`Tethered::root_angle`] with the set-up of this Φ: Newton's method
@@ -250,9 +271,7 @@ impl Tethered {
     /// [`Tethered::means`] with the set-up of this Φ.
     pub fn means_with(&self, a: f64, amp: &Amplitude) -> Means {
         let u = Self::kin_at(a, amp).load_signals();
-        let p = self
-            .core
-            .parts(&u, &amp.weight, self.extra_at(a, amp).as_ref());
+        let p = self.core.parts(&u, &amp.weight, &self.extra_at(a, amp));
         // ⟨ϕ'·α1⟩ = (1 − κ)q²/2 of the quasi-steady power form.
         let q = amp.phi * self.omega;
         let power = self.power_qs * (1.0 - self.twist_ratio) * q * q + p.power_change;
@@ -289,11 +308,23 @@ mod tests {
                 finite_chord: true,
                 finite_amplitude: false,
                 shed_wake: true,
+                pitch_rate: false,
             },
             Corrections {
                 finite_chord: false,
                 finite_amplitude: true,
                 shed_wake: false,
+                pitch_rate: false,
+            },
+            Corrections {
+                pitch_rate: true,
+                ..Corrections::ALL
+            },
+            Corrections {
+                finite_chord: false,
+                finite_amplitude: false,
+                shed_wake: false,
+                pitch_rate: true,
             },
         ] {
             let wing =
