@@ -48,7 +48,8 @@ pub struct Corrections {
 }
 
 impl Corrections {
-    /// Every correction.
+    /// The corrected model's corrections: all but the pitch rate, which
+    /// takes it further from the lattice ([`pitch_rate`]).
     pub const ALL: Corrections = Corrections {
         finite_chord: true,
         finite_amplitude: true,
@@ -77,8 +78,8 @@ pub enum Model {
 pub const MODEL_NAMES: &[&str] = &["paper", "corrected"];
 
 impl Model {
-    /// The model of JS name `name` ("paper" or "corrected", with every
-    /// correction), or an error naming `field`.
+    /// The model of JS name `name` ("paper", or "corrected" with
+    /// [`Corrections::ALL`]), or an error naming `field`.
     pub fn from_name(field: &str, name: &str) -> Result<Model, Error> {
         match name {
             "paper" => Ok(Model::Paper),
