@@ -406,6 +406,22 @@ mod tests {
     use super::*;
     use crate::corrections::{Corrections, Model};
 
+    /// The pigeon in the corrected model, in both modes and at twist
+    /// ratios 0, 0.5 and 0.9.
+    fn corrected_pigeons() -> Vec<(Mode, f64, Flight)> {
+        let mut out = vec![];
+        for mode in [Mode::Tethered, Mode::Free] {
+            for kappa in [0.0, 0.5, 0.9] {
+                let f = Flight::new(pigeon(), stroke(kappa), 1.225, mode)
+                    .unwrap()
+                    .with_model(Model::Corrected(Corrections::ALL))
+                    .unwrap();
+                out.push((mode, kappa, f));
+            }
+        }
+        out
+    }
+
     #[test]
     fn corrected_climbs_are_where_the_full_trims_reach_a_limit() {
         // Along a grid (each solve from the last one's solution), the climb
@@ -420,51 +436,45 @@ mod tests {
         // at a time, can step over the last narrow window of thrust: 1e-5
         // rad there (the two searches differ by up to 2e-6 rad, measured
         // at κ = 0.9). The grid crosses the speeds where the limit changes.
-        for mode in [Mode::Tethered, Mode::Free] {
-            for kappa in [0.0, 0.5, 0.9] {
-                let f = Flight::new(pigeon(), stroke(kappa), 1.225, mode)
-                    .unwrap()
-                    .with_model(Model::Corrected(Corrections::ALL))
-                    .unwrap();
-                // From 6 m/s: below, the wing needs C_L > 2.7 and ω > 2,
-                // far outside the model, and the free trims' quadratic fit
-                // fails erratically from one angle to the next.
-                let speeds: Vec<f64> = (0..60).map(|k| 6.0 + 0.4 * k as f64).collect();
-                let mut limits = std::collections::BTreeSet::new();
-                for (&v, c) in speeds.iter().zip(&f.climbs(&speeds)) {
-                    let Some(c) = c else { continue };
-                    limits.insert(c.limited_by.name());
-                    if c.limited_by == Limit::Angle {
-                        continue;
-                    }
-                    let d = if c.limited_by == Limit::Amplitude {
-                        1e-5
-                    } else {
-                        1e-9
-                    };
-                    // No trim is feasible below the glide (no flapping
-                    // needed) and infeasible otherwise (`climb::excess_of`).
-                    let excess = |g: f64| match f.excesses(v, g, None) {
-                        Ok((p, s)) => p.max(s),
-                        Err(crate::flight::NoTrim::SteeperThanGlide) => -1.0,
-                        Err(_) => f64::INFINITY,
-                    };
-                    let (below, above) = (excess(c.angle - d), excess(c.angle + d));
-                    // Past the largest thrust a trim may find a root on a
-                    // later branch of ⟨T⟩(Φ) (at κ = 0.9 the corrected
-                    // thrust turns over near Φ = 0.3 and the trims jump to
-                    // Φ ≈ 0.96, where it falls: far outside the goal
-                    // region's Φ ≤ 0.35), so above the amplitude limit only
-                    // the trim below is checked.
-                    let above_ok = above > 0.0 || c.limited_by == Limit::Amplitude;
-                    assert!(
-                        below <= 0.0 && above_ok,
-                        "{mode:?} κ={kappa} v={v}: {c:?}, excess {below} to {above}"
-                    );
-                    assert_eq!(f.classify(v, c.angle, None).limited_by, c.limited_by);
+        for (mode, kappa, f) in corrected_pigeons() {
+            // From 6 m/s: below, the wing needs C_L > 2.7 and ω > 2,
+            // far outside the model, and the free trims' quadratic fit
+            // fails erratically from one angle to the next.
+            let speeds: Vec<f64> = (0..60).map(|k| 6.0 + 0.4 * k as f64).collect();
+            let mut limits = std::collections::BTreeSet::new();
+            for (&v, c) in speeds.iter().zip(&f.climbs(&speeds)) {
+                let Some(c) = c else { continue };
+                limits.insert(c.limited_by.name());
+                if c.limited_by == Limit::Angle {
+                    continue;
                 }
-                assert!(limits.len() >= 2, "{mode:?} κ={kappa}: only {limits:?}");
+                let d = if c.limited_by == Limit::Amplitude {
+                    1e-5
+                } else {
+                    1e-9
+                };
+                // No trim is feasible below the glide (no flapping
+                // needed) and infeasible otherwise (`climb::excess_of`).
+                let excess = |g: f64| match f.excesses(v, g, None) {
+                    Ok((p, s)) => p.max(s),
+                    Err(crate::flight::NoTrim::SteeperThanGlide) => -1.0,
+                    Err(_) => f64::INFINITY,
+                };
+                let (below, above) = (excess(c.angle - d), excess(c.angle + d));
+                // Past the largest thrust a trim may find a root on a
+                // later branch of ⟨T⟩(Φ) (at κ = 0.9 the corrected
+                // thrust turns over near Φ = 0.3 and the trims jump to
+                // Φ ≈ 0.96, where it falls: far outside the goal
+                // region's Φ ≤ 0.35), so above the amplitude limit only
+                // the trim below is checked.
+                let above_ok = above > 0.0 || c.limited_by == Limit::Amplitude;
+                assert!(
+                    below <= 0.0 && above_ok,
+                    "{mode:?} κ={kappa} v={v}: {c:?}, excess {below} to {above}"
+                );
+                assert_eq!(f.classify(v, c.angle, None).limited_by, c.limited_by);
             }
+            assert!(limits.len() >= 2, "{mode:?} κ={kappa}: only {limits:?}");
         }
     }
 
@@ -474,22 +484,16 @@ mod tests {
         // corrected model's search on full trims finds no climb either (at
         // the slow end of the speeds, where the shortcut is taken).
         let mut checked = 0;
-        for mode in [Mode::Tethered, Mode::Free] {
-            for kappa in [0.0, 0.5, 0.9] {
-                let f = Flight::new(pigeon(), stroke(kappa), 1.225, mode)
-                    .unwrap()
-                    .with_model(Model::Corrected(Corrections::ALL))
-                    .unwrap();
-                for k in 0..30 {
-                    let v = 2.0 + 0.2 * k as f64;
-                    let stalled = f
-                        .glide_stall_excess(v)
-                        .is_some_and(|e| e > super::super::climb::GLIDE_STALL_MARGIN);
-                    if stalled {
-                        checked += 1;
-                        assert_eq!(f.climb_general(v), None, "{mode:?} κ={kappa} v={v}");
-                        assert_eq!(f.climb(v), None, "{mode:?} κ={kappa} v={v}");
-                    }
+        for (mode, kappa, f) in corrected_pigeons() {
+            for k in 0..30 {
+                let v = 2.0 + 0.2 * k as f64;
+                let stalled = f
+                    .glide_stall_excess(v)
+                    .is_some_and(|e| e > super::super::climb::GLIDE_STALL_MARGIN);
+                if stalled {
+                    checked += 1;
+                    assert_eq!(f.climb_general(v), None, "{mode:?} κ={kappa} v={v}");
+                    assert_eq!(f.climb(v), None, "{mode:?} κ={kappa} v={v}");
                 }
             }
         }
