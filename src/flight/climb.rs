@@ -24,7 +24,7 @@ pub(super) const GLIDE_STALL_MARGIN: f64 = 0.05;
 
 impl Flight {
     /// The glide angle at speed v (≤ 0): where no flapping is needed.
-    fn glide_angle(&self, v: f64) -> Option<f64> {
+    pub(super) fn glide_angle(&self, v: f64) -> Option<f64> {
         let excess = |g: f64| {
             let (lift, thrust) = self.requirements(v, g);
             thrust - self.glide_thrust(self.mean_alpha0(lift))
@@ -32,16 +32,15 @@ impl Flight {
         solve::root(excess, -GAMMA_MAX, 0.0, ANGLE_TOL)
     }
 
-    /// The stall excess of the closed form's glide at speed v: its largest
-    /// section lift over c_l,max, minus 1 [-]; None where there is no glide.
-    pub(super) fn glide_stall_excess(&self, v: f64) -> Option<f64> {
-        let g = self.glide_angle(v)?;
+    /// The stall excess of the closed form's glide at speed v and glide
+    /// angle γ [rad]: its largest section lift over c_l,max, minus 1 [-].
+    pub(super) fn glide_stall_excess(&self, v: f64, g: f64) -> f64 {
         let a0 = self.mean_alpha0(self.requirements(v, g).0);
         let cl = self
             .tethered
             .section_lift
             .largest(a0, self.stroke.mean_twist_gradient, 0.0);
-        Some(cl / self.bird.max_lift_coefficient - 1.0)
+        cl / self.bird.max_lift_coefficient - 1.0
     }
 
     /// Largest sustained climb at speed v: rate [m/s], angle [rad], and which
@@ -230,12 +229,17 @@ impl Flight {
             // form's (the third-order angle terms and the flap's tilt take
             // lift): where the closed form's glide stalls by a margin, the
             // corrected one stalls too, and there is no climb (tested
-            // against the search).
+            // against the search). The closed form's glide at v is the one
+            // `climb_tethered` has just solved (unless it hit the dive
+            // limit or there is no thrust).
+            let glide = start
+                .glide
+                .last
+                .filter(|&(u, x)| u == v && x > -GAMMA_MAX.sin())
+                .map(|(_, x)| x.asin());
             let corrected = !self.model.is_quadratic();
             if corrected
-                && self
-                    .glide_stall_excess(v)
-                    .is_some_and(|e| e > GLIDE_STALL_MARGIN)
+                && glide.is_some_and(|g| self.glide_stall_excess(v, g) > GLIDE_STALL_MARGIN)
             {
                 return None;
             }

@@ -487,9 +487,9 @@ mod tests {
         for (mode, kappa, f) in corrected_pigeons() {
             for k in 0..30 {
                 let v = 2.0 + 0.2 * k as f64;
-                let stalled = f
-                    .glide_stall_excess(v)
-                    .is_some_and(|e| e > super::super::climb::GLIDE_STALL_MARGIN);
+                let stalled = f.glide_angle(v).is_some_and(|g| {
+                    f.glide_stall_excess(v, g) > super::super::climb::GLIDE_STALL_MARGIN
+                });
                 if stalled {
                     checked += 1;
                     assert_eq!(f.climb_general(v), None, "{mode:?} κ={kappa} v={v}");
