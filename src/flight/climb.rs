@@ -519,19 +519,20 @@ mod tests {
                 ..stroke(kappa)
             };
             let f = Flight::new(pigeon(), s, 1.225, Mode::Tethered).unwrap();
-            for k in 0..120 {
-                let v = 3.0 + 0.2 * k as f64;
-                let (fast, slow) = (f.climb(v), f.climb_general(v));
-                assert_eq!(fast.is_some(), slow.is_some(), "κ={kappa} v={v}");
-                if let (Some(a), Some(b)) = (fast, slow) {
-                    assert!(
-                        (a.rate - b.rate).abs() < 1e-8,
-                        "κ={kappa} v={v}: {} vs {}",
-                        a.rate,
-                        b.rate
-                    );
-                    assert_eq!(a.limited_by, b.limited_by, "κ={kappa} v={v}");
-                }
+            assert_climbs_match_general_search(&f, 1e-8, &format!("κ={kappa}"));
+        }
+    }
+
+    /// `Flight::climb` against `Flight::climb_general` on 3–26.8 m/s: the
+    /// same existence and limit, rates within `tol` [m/s].
+    fn assert_climbs_match_general_search(f: &Flight, tol: f64, case: &str) {
+        for k in 0..120 {
+            let v = 3.0 + 0.2 * k as f64;
+            let (fast, slow) = (f.climb(v), f.climb_general(v));
+            assert_eq!(fast.is_some(), slow.is_some(), "{case} v={v}");
+            if let (Some(a), Some(b)) = (fast, slow) {
+                assert!((a.rate - b.rate).abs() < tol, "{case} v={v}: {a:?} {b:?}");
+                assert_eq!(a.limited_by, b.limited_by, "{case} v={v}");
             }
         }
     }
@@ -561,18 +562,7 @@ mod tests {
                 ..stroke(kappa)
             };
             let f = Flight::new(b, s, 1.225, Mode::Free).unwrap();
-            for k in 0..120 {
-                let v = 3.0 + 0.2 * k as f64;
-                let (fast, slow) = (f.climb(v), f.climb_general(v));
-                assert_eq!(fast.is_some(), slow.is_some(), "κ={kappa} v={v}");
-                if let (Some(a), Some(b)) = (fast, slow) {
-                    assert!(
-                        (a.rate - b.rate).abs() < 1e-9,
-                        "κ={kappa} v={v}: {a:?} {b:?}"
-                    );
-                    assert_eq!(a.limited_by, b.limited_by, "κ={kappa} v={v}");
-                }
-            }
+            assert_climbs_match_general_search(&f, 1e-9, &format!("κ={kappa}"));
         }
     }
 
