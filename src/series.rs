@@ -259,6 +259,20 @@ mod tests {
         [s2, s3, sum_b, sum_b_root]
     }
 
+    /// The first `n_terms` odd terms of [S2, S3, Σ b_n, Σ sin(nπ/2) b_n],
+    /// summed from the small end.
+    fn partial_sums(a: f64, n_terms: u32) -> [f64; 4] {
+        let (mut s2, mut s3, mut tip, mut root) = (0.0, 0.0, 0.0, 0.0);
+        for j in (0..n_terms).rev() {
+            let n = 2 * j + 1;
+            s2 += a_n(a, n) * i_1n(n).powi(2);
+            s3 += n as f64 * (a_n(a, n) * i_1n(n)).powi(2);
+            root += sign_n(n) * b_n(a, n);
+            tip += b_n(a, n);
+        }
+        [s2, s3, tip, root]
+    }
+
     /// Brute force with 2^17 terms (n < 2^18), summed from the small end:
     /// [S2, S3, Σ b_n, Σ sin(nπ/2) b_n]. The tails of S2 and S3 (terms
     /// ~n^−5) are below 1e-22; the tip series alternates in pairs (tail
@@ -268,14 +282,7 @@ mod tests {
     /// −(4/π)[1/(4N²) − p/(6N³)], good to 1e-20.
     fn brute_force(a: f64) -> [f64; 4] {
         let n_terms = 1u32 << 17;
-        let (mut s2, mut s3, mut tip, mut root) = (0.0, 0.0, 0.0, 0.0);
-        for j in (0..n_terms).rev() {
-            let n = 2 * j + 1;
-            s2 += a_n(a, n) * i_1n(n).powi(2);
-            s3 += n as f64 * (a_n(a, n) * i_1n(n)).powi(2);
-            root += sign_n(n) * b_n(a, n);
-            tip += b_n(a, n);
-        }
+        let [s2, s3, tip, root] = partial_sums(a, n_terms);
         let big_n = 2.0 * n_terms as f64;
         let p = 0.5 * a;
         let tail = -4.0 / PI * (0.25 / (big_n * big_n) - p / (6.0 * big_n.powi(3)));
@@ -519,17 +526,7 @@ mod tests {
         for a in [0.5, 4.0, 8.0, 17.0, 60.0] {
             let s = Sums::new(a);
             let n_terms = 1u32 << 16;
-            let mut s2 = 0.0;
-            let mut s3 = 0.0;
-            let mut root = 0.0;
-            let mut tip = 0.0;
-            for j in (0..n_terms).rev() {
-                let n = 2 * j + 1;
-                s2 += a_n(a, n) * i_1n(n).powi(2);
-                s3 += n as f64 * (a_n(a, n) * i_1n(n)).powi(2);
-                root += sign_n(n) * b_n(a, n);
-                tip += b_n(a, n);
-            }
+            let [s2, s3, tip, root] = partial_sums(a, n_terms);
             assert!(((s.s2 - s2) / s2).abs() < 1e-13, "S2 A={a}");
             assert!(((s.s3 - s3) / s3).abs() < 1e-13, "S3 A={a}");
             // Root series: terms ~ (8/π)/n³ of one sign, tail after 2^17
