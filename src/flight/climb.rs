@@ -248,7 +248,10 @@ impl Flight {
             {
                 return None;
             }
-            return self.climb_general(v);
+            return match shared {
+                Some(_) => self.climb_general_at(v, shared),
+                None => self.climb_general(v),
+            };
         };
         // Without flapping the body does not move: the free glide is the
         // tethered one.
@@ -266,13 +269,18 @@ impl Flight {
         let g_t = tethered.angle;
         // At the glide the wings do not flap, so free and tethered flight
         // agree there: the tethered climb exists, so the glide is feasible.
-        if tethered.limited_by == Limit::Angle {
-            return self.climb_general(v);
+        //
+        // Where the tethered closed form climbs to the largest angle, or
+        // needs more than the limits even in the steepest dive (its climb is
+        // at the dive limit), the search on full trims decides: in a dive
+        // that the corrected trims cannot fly it ends after one trim.
+        if tethered.limited_by == Limit::Angle || g_t <= lo {
+            return self.climb_general_at(v, at);
         }
         if self.mode == Mode::Free && self.model.is_quadratic() {
             return self
                 .climb_free_frozen(v, g0, g_t)
-                .or_else(|| self.climb_general(v));
+                .or_else(|| self.climb_general_at(v, at));
         }
         // The corrected model: (γ, Φ) solved together from the last speed's
         // solution; where that fails, the climb that ends at the largest
@@ -291,7 +299,7 @@ impl Flight {
         let width = 1e-4 + 1e-3 * g_t.abs();
         let found = match root_near(excess, g_t, width, lo) {
             Some(g) => self.classify_root(v, g, at),
-            None => self.climb_general(v),
+            None => self.climb_general_at(v, at),
         };
         if let (Some(at), Some(c)) = (at, &found) {
             self.seed_fold(at, c, &mut start.corrected);

@@ -13,10 +13,19 @@ impl Flight {
     /// The climb in either mode by root finding on full trims, over the
     /// whole bracket from the glide to the largest angle.
     pub(in crate::flight) fn climb_general(&self, v: f64) -> Option<Climb> {
+        self.climb_general_at(v, AtSpeed::new(self, v).as_ref())
+    }
+
+    /// [`Flight::climb_general`] with the corrected model's set-up at v
+    /// (`AtSpeed::new(self, v)`, None for the paper's model).
+    pub(in crate::flight) fn climb_general_at(
+        &self,
+        v: f64,
+        at: Option<&AtSpeed>,
+    ) -> Option<Climb> {
         let g0 = self.glide_angle(v).unwrap_or(-GAMMA_MAX);
         let lo = g0 + 1e-12 * (1.0 + g0.abs());
-        let at = AtSpeed::new(self, v);
-        let excess = |g: f64| self.excess(v, g0, g, at.as_ref());
+        let excess = |g: f64| self.excess(v, g0, g, at);
         if excess(lo) > 0.0 {
             return None;
         }
@@ -24,7 +33,7 @@ impl Flight {
             return Some(self.limited_climb(v, GAMMA_MAX, Limit::Angle));
         }
         let g = solve::root(excess, lo, GAMMA_MAX, ANGLE_TOL)?;
-        self.classify_root(v, g, at.as_ref())
+        self.classify_root(v, g, at)
     }
 
     /// Relative excesses over the power and stall limits at speed v and
@@ -104,7 +113,7 @@ impl Flight {
 /// The root of `excess` (≤ 0 below, > 0 above) near γ = `g`: `g` is one end
 /// of the bracket and the other is searched for on the side where the root
 /// lies, `width` away and then eightfold wider, within [lo, GAMMA_MAX];
-/// None if six widenings find no sign change.
+/// None if six widenings, or the end of that range, find no sign change.
 pub(super) fn root_near(
     mut excess: impl FnMut(f64) -> f64,
     g: f64,
@@ -122,6 +131,9 @@ pub(super) fn root_near(
         if (excess(other) > 0.0) == above {
             let (a, b) = if above { (g, other) } else { (other, g) };
             return solve::root(excess, a, b, ANGLE_TOL);
+        }
+        if other == GAMMA_MAX || other == lo {
+            return None;
         }
         width *= 8.0;
     }
