@@ -213,34 +213,30 @@ impl<'a> AtSpeed<'a> {
             .then_some(s)
     }
 
-    /// The trim's first estimate of Φ at climb angle γ [rad]
-    /// (`Flight::quasi_steady_amplitude` or `Flight::fitted_amplitude`), or
-    /// why the trim fails there.
-    fn first_estimate(&self, g: f64) -> Result<f64, super::NoTrim> {
+    /// Whether the trim's first estimate of Φ at climb angle γ [rad]
+    /// succeeds: `Flight::quasi_steady_amplitude` in tethered flight; in
+    /// free flight, as `Flight::trim_general` starts, no amplitude limit of
+    /// the quasi-steady estimate and then either a thrust short of the need
+    /// at Φ = 0 (the bracket's start) or a root of the quadratic fit
+    /// (`Flight::fitted_amplitude`). The one cycle at Φ = 0 is looked at
+    /// before the fit's three: either decides, so the order changes only
+    /// the cost.
+    fn has_first_estimate(&self, g: f64) -> bool {
         let f = self.flight;
         let (lift, thrust) = f.requirements(self.v, g);
         let alpha0 = f.mean_alpha0(lift);
+        let quasi_steady = f.quasi_steady_amplitude(self.omega, alpha0, thrust);
         match f.mode {
-            Mode::Tethered => f.quasi_steady_amplitude(self.omega, alpha0, thrust),
+            Mode::Tethered => quasi_steady.is_ok(),
             Mode::Free => {
-                // As `Flight::trim_general`: no trim past the quasi-steady
-                // amplitude limit, then the fit, then a bracket from Φ = 0,
-                // where the thrust must fall short.
-                if let Err(e @ super::NoTrim::Amplitude(_)) =
-                    f.quasi_steady_amplitude(self.omega, alpha0, thrust)
-                {
-                    return Err(e);
+                if let Err(super::NoTrim::Amplitude(_)) = quasi_steady {
+                    return false;
                 }
                 let setup = self.setup.as_ref();
-                f.fitted_amplitude(self.omega, alpha0, thrust, setup)
-                    .or_else(|_| {
-                        let (_, c) = f.free_at(self.omega, alpha0, lift, 0.0, setup);
-                        if c.mean.thrust < thrust {
-                            Ok(0.0)
-                        } else {
-                            Err(super::NoTrim::SteeperThanGlide)
-                        }
-                    })
+                let (_, c) = f.free_at(self.omega, alpha0, lift, 0.0, setup);
+                c.mean.thrust < thrust
+                    || f.fitted_amplitude(self.omega, alpha0, thrust, setup)
+                        .is_ok()
             }
         }
     }
@@ -343,7 +339,9 @@ impl<'a> AtSpeed<'a> {
             // first estimate (else this is a root the trim never reaches,
             // e.g. below the glide, where no flapping is needed).
             if s.limit(other(limit)) <= 0.0 {
-                self.first_estimate(sol.g).ok()?;
+                if !self.has_first_estimate(sol.g) {
+                    return None;
+                }
                 start.limits.push(self.v, sol);
                 start.jacobian = Some(j);
                 start.limit = Some(limit);
