@@ -224,6 +224,31 @@ pub fn secant_step((x0, f0): (f64, f64), (x1, f1): (f64, f64)) -> f64 {
     }
 }
 
+/// The coefficients [c0, c1, c2, c3] of the cubic c0 + c1·x + c2·x² + c3·x³
+/// through the four points (x_i, y_i) (distinct x_i): Newton's divided
+/// differences, then the Newton form multiplied out.
+pub fn cubic_through(x: [f64; 4], y: [f64; 4]) -> [f64; 4] {
+    let mut d = y;
+    for level in 1..4 {
+        for i in (level..4).rev() {
+            d[i] = (d[i] - d[i - 1]) / (x[i] - x[i - level]);
+        }
+    }
+    // p = d0 + (x − x0)(d1 + (x − x1)(d2 + (x − x2)·d3)), by Horner's rule
+    // on the coefficient arrays.
+    let mut c = [d[3], 0.0, 0.0, 0.0];
+    for k in (0..3).rev() {
+        // c ← c·(x − x_k) + d_k
+        let mut next = [0.0; 4];
+        for j in 0..4 {
+            next[j] = -x[k] * c[j] + if j > 0 { c[j - 1] } else { 0.0 };
+        }
+        next[0] += d[k];
+        c = next;
+    }
+    c
+}
+
 /// An N × N Jacobian, rows the equations and columns the unknowns.
 pub type Jacobian<const N: usize> = [[f64; N]; N];
 
@@ -316,6 +341,26 @@ pub fn broyden<const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn cubic_through_four_points_is_the_cubic() {
+        // A cubic is its own interpolant: the coefficients back to 1e-13
+        // (rounding of the differences over nodes 0.1 apart, with values
+        // of order 1), and a quadratic gives c3 = 0 to the same.
+        let c = [0.3, 5.1, -0.7, -0.8];
+        let p = |x: f64| c[0] + x * (c[1] + x * (c[2] + x * c[3]));
+        let x = [0.05, 0.15, -0.05, 0.25];
+        let got = cubic_through(x, x.map(p));
+        for (g, e) in got.iter().zip(c) {
+            assert!((g - e).abs() < 1e-13, "{got:?}");
+        }
+        let q = |x: f64| 1.0 - 2.0 * x + 0.5 * x * x;
+        let got = cubic_through(x, x.map(q));
+        assert!(
+            got[3].abs() < 1e-13 && (got[2] - 0.5).abs() < 1e-13,
+            "{got:?}"
+        );
+    }
 
     #[test]
     fn brent_minimises_smooth_curves_in_few_evaluations() {

@@ -229,41 +229,10 @@ impl Tethered {
         }
     }
 
-    /// [`Tethered::root_angle`] with the set-up of this Φ: Newton's method
-    /// on the lift's cubic in ᾱ_g0 from `guess`, the cubic's bracketed
-    /// roots if that fails; NaN if the cubic has no root within ±π/2 (no
-    /// root angle gives the lift).
+    /// [`Tethered::root_angle`] with the set-up of this Φ ([`cubic_root`]
+    /// of the lift's cubic).
     pub fn root_angle_with(&self, lift: f64, guess: f64, amp: &Amplitude) -> f64 {
-        let l = amp.lift;
-        let mut x = guess;
-        for _ in 0..ROOT_STEPS {
-            let f = l[0] + x * (l[1] + x * (l[2] + x * l[3])) - lift;
-            let df = l[1] + x * (2.0 * l[2] + 3.0 * x * l[3]);
-            let step = -f / df;
-            if !step.is_finite() {
-                break;
-            }
-            x += step;
-            if step.abs() <= 1e-15 * (1.0 + x.abs()) {
-                if x.abs() <= crate::lifting_line::ANGLE_MAX {
-                    return x;
-                }
-                break;
-            }
-        }
-        // Newton's method failed (a step not finite, no convergence, or a
-        // root beyond ±π/2):
-        // the roots of the cubic on ±π/2 by its sign changes on a grid, the
-        // one nearest `guess` refined in its bracket; NaN where there is
-        // none (the lift is beyond the cubic's reach).
-        let p = |x: f64| l[0] + x * (l[1] + x * (l[2] + x * l[3])) - lift;
-        let m = crate::lifting_line::ANGLE_MAX;
-        let edge = |k: usize| -m + 2.0 * m * k as f64 / SCAN_CELLS as f64;
-        (0..SCAN_CELLS)
-            .filter(|&k| p(edge(k)) * p(edge(k + 1)) <= 0.0)
-            .filter_map(|k| crate::solve::root(p, edge(k), edge(k + 1), 1e-15))
-            .min_by(|x, y| (x - guess).abs().total_cmp(&(y - guess).abs()))
-            .unwrap_or(f64::NAN)
+        cubic_root(amp.lift, lift, guess)
     }
 
     /// The cycle means at mean root angle a = ᾱ_g0 [rad] and flap
@@ -294,6 +263,40 @@ impl Tethered {
             glide_thrust: -scale * glide,
         }
     }
+}
+
+/// The root angle a [rad] at which the mean lift ℓ0 + ℓ1·a + ℓ2·a² + ℓ3·a³
+/// (`l` = [ℓ0, ℓ1, ℓ2, ℓ3], [ρSv²] per power of a) is `lift` [ρSv²]:
+/// Newton's method from `guess` [rad]; where that fails (a step not
+/// finite, no convergence, or a root beyond ±π/2), the cubic's roots on
+/// ±π/2 by its sign changes on a grid, the one nearest `guess` refined in
+/// its bracket; NaN if the cubic has no root within ±π/2 (no root angle
+/// gives the lift: it is beyond the cubic's reach).
+pub fn cubic_root(l: [f64; 4], lift: f64, guess: f64) -> f64 {
+    let mut x = guess;
+    for _ in 0..ROOT_STEPS {
+        let f = l[0] + x * (l[1] + x * (l[2] + x * l[3])) - lift;
+        let df = l[1] + x * (2.0 * l[2] + 3.0 * x * l[3]);
+        let step = -f / df;
+        if !step.is_finite() {
+            break;
+        }
+        x += step;
+        if step.abs() <= 1e-15 * (1.0 + x.abs()) {
+            if x.abs() <= crate::lifting_line::ANGLE_MAX {
+                return x;
+            }
+            break;
+        }
+    }
+    let p = |x: f64| l[0] + x * (l[1] + x * (l[2] + x * l[3])) - lift;
+    let m = crate::lifting_line::ANGLE_MAX;
+    let edge = |k: usize| -m + 2.0 * m * k as f64 / SCAN_CELLS as f64;
+    (0..SCAN_CELLS)
+        .filter(|&k| p(edge(k)) * p(edge(k + 1)) <= 0.0)
+        .filter_map(|k| crate::solve::root(p, edge(k), edge(k + 1), 1e-15))
+        .min_by(|x, y| (x - guess).abs().total_cmp(&(y - guess).abs()))
+        .unwrap_or(f64::NAN)
 }
 
 #[cfg(test)]

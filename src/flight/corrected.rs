@@ -239,10 +239,8 @@ impl Flight {
         let kin = |a: f64| self.flown(omega, a, phi);
         match setup {
             Some(s) => {
-                // The third-order angle terms make the lift a cubic in
-                // ᾱ_g0: the secant method on the lift alone, from `alpha0`,
-                // to steps below 1e-13 (the lift's relative residual is
-                // then below 1e-12).
+                // The root angle of the lift alone, then the whole cycle
+                // there.
                 let k0 = kin(alpha0);
                 // The body's response depends on the mean root angle only
                 // through the sweep's pitching moment and the thrust's
@@ -266,23 +264,50 @@ impl Flight {
                 };
                 let w = s.weight(&k0.flap_angle);
                 let residual = |k: &crate::wingbeat::Kinematics| s.lift_weighted(k, &w) - lift;
-                let (mut a0, mut a1) = (alpha0, alpha0 + 1e-3);
-                let (mut f0, mut k1) = (residual(&k0), kin(a1));
-                let mut converged = false;
-                for _ in 0..LIFT_STEPS {
-                    let f1 = residual(&k1);
-                    let step = solve::secant_step((a0, f0), (a1, f1));
-                    if !step.is_finite() {
-                        break;
+                let f0 = residual(&k0);
+                let (a1, k1, converged) = if fixed {
+                    // With the response fixed the lift is exactly a cubic
+                    // in ᾱ_g0 (the linear drive and the third-order angle
+                    // terms of g0 = ᾱ_g0 + the root twist's harmonics): its
+                    // coefficients through four cycles' lifts, its root by
+                    // `cubic_root` (Newton's method, the bracketed roots
+                    // where that fails).
+                    let x = [
+                        alpha0,
+                        alpha0 + LIFT_NODE,
+                        alpha0 - LIFT_NODE,
+                        alpha0 + 2.0 * LIFT_NODE,
+                    ];
+                    let mut y = [f0 + lift, 0.0, 0.0, 0.0];
+                    for i in 1..4 {
+                        y[i] = s.lift_weighted(&kin(x[i]), &w);
                     }
-                    if step.abs() <= 1e-13 * (1.0 + a1.abs()) {
-                        converged = true;
-                        break;
+                    let a =
+                        corrections::tethered::cubic_root(solve::cubic_through(x, y), lift, alpha0);
+                    (a, kin(if a.is_nan() { alpha0 } else { a }), a.is_finite())
+                } else {
+                    // The secant method on the lift alone, from `alpha0`, to
+                    // steps below 1e-13 (the lift's relative residual is
+                    // then below 1e-12).
+                    let (mut a0, mut a1) = (alpha0, alpha0 + 1e-3);
+                    let (mut f0, mut k1) = (f0, kin(a1));
+                    let mut converged = false;
+                    for _ in 0..LIFT_STEPS {
+                        let f1 = residual(&k1);
+                        let step = solve::secant_step((a0, f0), (a1, f1));
+                        if !step.is_finite() {
+                            break;
+                        }
+                        if step.abs() <= 1e-13 * (1.0 + a1.abs()) {
+                            converged = true;
+                            break;
+                        }
+                        (a0, f0) = (a1, f1);
+                        a1 += step;
+                        k1 = kin(a1);
                     }
-                    (a0, f0) = (a1, f1);
-                    a1 += step;
-                    k1 = kin(a1);
-                }
+                    (a1, k1, converged)
+                };
                 // Where the lift is out of the cubic's reach (beyond its
                 // largest value, or a secant that wanders beyond ±π/2), no
                 // root angle.
@@ -412,6 +437,12 @@ const WARM_STEP: f64 = 0.2;
 
 /// Secant steps of the corrected free trim's root angle at most.
 const LIFT_STEPS: usize = 30;
+
+/// Spacing of the root angles whose lifts fix the free trim's lift cubic
+/// [rad]: wide enough that the cubic's coefficient, from third
+/// differences, carries rounding of only ~1e-16/LIFT_NODE³ (1e-13 of the
+/// lift), and the four nodes span the usual trims' root angles.
+const LIFT_NODE: f64 = 0.1;
 
 /// Largest number of secant steps of [`Flight::trim_general`].
 const ITERATIONS: usize = 40;
