@@ -455,6 +455,34 @@ mod tests {
     use crate::corrections::{Corrections, Model};
 
     #[test]
+    fn free_lift_is_a_cubic_in_the_root_angle() {
+        // `free_at` takes the lift as exactly a cubic in ᾱ_g0 where the
+        // body's response does not depend on it: the cubic through four
+        // flown cycles must give the lift of the flown cycle (a full
+        // cycle analysis with its own response) at three other angles,
+        // to 1e-12 of the lift (the nodes' rounding, amplified by the
+        // extrapolation to 0.6 rad, is about 1e-13).
+        let f = Flight::new(pigeon(), stroke(0.5), 1.225, Mode::Free)
+            .unwrap()
+            .with_model(Model::Corrected(Corrections::ALL))
+            .unwrap();
+        let (v, phi) = (10.0, 0.6);
+        let omega = f.omega(v);
+        let lift = |a: f64| f.cycle_using(omega, a, phi, None).mean.lift;
+        let x = [0.05, 0.15, -0.05, 0.25];
+        let c = solve::cubic_through(x, x.map(lift));
+        assert!(c[3].abs() > 1e-4, "not a cubic: {c:?}");
+        for a in [-0.3, 0.4, 0.6] {
+            let cubic = c[0] + a * (c[1] + a * (c[2] + a * c[3]));
+            assert!(
+                (cubic - lift(a)).abs() < 1e-12 * lift(a).abs(),
+                "{a}: {cubic} {}",
+                lift(a)
+            );
+        }
+    }
+
+    #[test]
     fn free_corrected_trims_take_the_smallest_amplitude() {
         // The trim is the smallest Φ that gives the thrust, where ⟨T⟩ rises
         // with Φ. The body's response changes the free trim's Φ from the
