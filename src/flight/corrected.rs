@@ -64,14 +64,14 @@ impl Flight {
         // trim continued, not another root); the cold start below
         // otherwise.
         let last = warm.as_deref().copied().flatten();
-        if let (Some(s), Some(w)) = (setup, last) {
-            let t = self.trim_free_joint(omega, (lift, thrust), [w.a, w.phi], s, Some(w.jac));
+        if let (Some(s), Some(TrimStart::Free { a, phi, jac })) = (setup, last) {
+            let t = self.trim_free_joint(omega, (lift, thrust), [a, phi], s, Some(jac));
             let continued = |t: &(f64, f64, wingbeat::Cycle, solve::Jacobian<2>)| {
-                (t.1 / w.phi - 1.0).abs() <= WARM_STEP && near(t.1)
+                (t.1 / phi - 1.0).abs() <= WARM_STEP && near(t.1)
             };
             if let Some((a, phi, c, jac)) = t.filter(continued) {
                 if let Some(w) = warm.as_deref_mut() {
-                    *w = Some(TrimStart { a, phi, jac });
+                    *w = Some(TrimStart::Free { a, phi, jac });
                 }
                 return Ok((a, phi, c));
             }
@@ -115,7 +115,7 @@ impl Flight {
             let t = self.trim_free_joint(omega, (lift, thrust), [alpha0, phi], s, None);
             if let Some((a, phi, c, jac)) = t.filter(|t| near(t.1)) {
                 if let Some(w) = warm {
-                    *w = Some(TrimStart { a, phi, jac });
+                    *w = Some(TrimStart::Free { a, phi, jac });
                 }
                 return Ok((a, phi, c));
             }
@@ -359,15 +359,18 @@ impl Flight {
     /// Tethered trim of the corrected model by its closed-form means
     /// (`corrections::tethered`): ᾱ_g0 exactly from the lift at each Φ, Φ
     /// by the secant method from the quasi-steady closed form's amplitude
-    /// (the same wing without the amplitude and frequency corrections).
+    /// (the same wing without the amplitude and frequency corrections), or
+    /// along a grid from the last trims (`warm`, which it updates), at speed
+    /// v [m/s] for the mean lift and thrust [ρSv²].
     pub(super) fn trim_tethered_corrected(
         &self,
         ev: &corrections::tethered::Tethered,
-        omega: f64,
+        v: f64,
         alpha0: f64,
-        lift: f64,
-        thrust: f64,
+        (lift, thrust): (f64, f64),
+        warm: Option<&mut Option<TrimStart>>,
     ) -> Result<(f64, f64, corrections::tethered::Means), NoTrim> {
+        let omega = self.omega(v);
         let p0 = self.quasi_steady_amplitude(omega, alpha0, thrust)?;
         let guess = std::cell::Cell::new(alpha0);
         let at = |phi: f64| {
@@ -377,29 +380,73 @@ impl Flight {
             let m = ev.means_with(a, &amp);
             (a, m, m.thrust - thrust)
         };
-        // The secant from the quasi-steady estimate, on Φ² (the thrust
-        // excess is linear in Φ² but for the corrections' terms of higher
-        // order, so a few steps); if it leaves [0, π] or stalls, a bracket
-        // and the Illinois method. Steps in Φ² below 2e-13·Φ² are steps in
-        // Φ below 1e-13·Φ.
-        let (mut x0, mut x1) = (p0 * p0, p0 * p0 * (1.0 + 2e-3) + 1e-18);
-        let (_, _, mut f0) = at(p0);
-        for _ in 0..SECANT_STEPS {
-            let phi = x1.sqrt();
-            let (a, m, f1) = at(phi);
-            let step = solve::secant_step((x0, f0), (x1, f1));
-            if !step.is_finite() {
-                break;
+        // The secant on Φ² (the thrust excess is linear in Φ² but for the
+        // corrections' terms of higher order, so a few steps) from (x0, f0)
+        // and x1; None if it leaves [0, π²] or stalls. Steps in Φ² below
+        // 2e-13·Φ² are steps in Φ below 1e-13·Φ. With the root, the slope
+        // of the last secant.
+        let secant = |(mut x0, mut f0): (f64, f64), mut x1: f64| {
+            for _ in 0..SECANT_STEPS {
+                let phi = x1.sqrt();
+                let (a, m, f1) = at(phi);
+                let step = solve::secant_step((x0, f0), (x1, f1));
+                if !step.is_finite() {
+                    return None;
+                }
+                if step.abs() <= 2e-13 * x1.max(1e-6) {
+                    return Some((a, phi, m, (f1 - f0) / (x1 - x0)));
+                }
+                (x0, f0) = (x1, f1);
+                x1 += step;
+                if !(0.0..=wingbeat::FLAP_AMPLITUDE_MAX.powi(2)).contains(&x1) {
+                    return None;
+                }
             }
-            if step.abs() <= 2e-13 * x1.max(1e-6) {
-                checked_root_angle(a)?;
-                return Ok((a, phi, m));
+            None
+        };
+        let last = match warm.as_deref().copied() {
+            Some(Some(TrimStart::Tethered { ratio, slope })) => Some((ratio, slope)),
+            _ => None,
+        };
+        let keep = |warm: Option<&mut Option<TrimStart>>, phi: f64, slope: f64| {
+            if let Some(w) = warm {
+                let mut ratio = last.map_or_else(Default::default, |(r, _)| r);
+                ratio.push(v, phi / p0);
+                *w = (slope > 0.0).then_some(TrimStart::Tethered {
+                    ratio,
+                    slope: slope / (omega * omega),
+                });
             }
-            (x0, f0) = (x1, f1);
-            x1 += step;
-            if !(0.0..=wingbeat::FLAP_AMPLITUDE_MAX.powi(2)).contains(&x1) {
-                break;
+        };
+        // Along a grid: from the last trims' ratio to the quasi-steady
+        // amplitude, extrapolated, the first step by the last slope; kept
+        // where Φ moved by at most WARM_STEP from that prediction and the
+        // thrust rises there (the same trim continued, not another root).
+        if let Some((Some(ratio), slope)) = last.map(|(r, s)| (r.predict(v), s)) {
+            let x0 = (ratio * p0).powi(2);
+            let (_, _, f0) = at(x0.sqrt());
+            let x1 = x0 - f0 / (slope * omega * omega);
+            let found = secant((x0, f0), x1)
+                .filter(|&(_, phi, _, s)| (phi / (ratio * p0) - 1.0).abs() <= WARM_STEP && s > 0.0);
+            if let Some((a, phi, m, s)) = found {
+                if checked_root_angle(a).is_ok() {
+                    keep(warm, phi, s);
+                    return Ok((a, phi, m));
+                }
             }
+            guess.set(alpha0);
+        }
+        // From the quasi-steady estimate; if the secant fails, a bracket
+        // and the Illinois method.
+        let (x0, x1) = (p0 * p0, p0 * p0 * (1.0 + 2e-3) + 1e-18);
+        let (_, _, f0) = at(p0);
+        if let Some((a, phi, m, s)) = secant((x0, f0), x1) {
+            checked_root_angle(a)?;
+            keep(warm, phi, s);
+            return Ok((a, phi, m));
+        }
+        if let Some(w) = warm {
+            *w = None;
         }
         guess.set(alpha0);
         let phi = bracketed_amplitude(|phi| at(phi).2, p0)?;
@@ -420,14 +467,25 @@ const FIT_FAILED_START: f64 = 0.1;
 /// Broyden steps of the corrected free trim at most.
 const JOINT_STEPS: usize = 30;
 
-/// Where the corrected free trims along a grid start: the last trim's
-/// mean root angle ᾱ_g0 and flap amplitude Φ [rad] and the last Jacobian of
-/// its lift and thrust over (ᾱ_g0, Φ).
+/// Where the corrected trims along a grid start.
 #[derive(Debug, Clone, Copy)]
-pub(super) struct TrimStart {
-    a: f64,
-    phi: f64,
-    jac: solve::Jacobian<2>,
+pub(super) enum TrimStart {
+    /// Free flight: the last trim's mean root angle ᾱ_g0 and flap
+    /// amplitude Φ [rad] and the last Jacobian of its lift and thrust over
+    /// (ᾱ_g0, Φ).
+    Free {
+        a: f64,
+        phi: f64,
+        jac: solve::Jacobian<2>,
+    },
+    /// Tethered flight: the last two trims' Φ over their quasi-steady
+    /// amplitudes [-] (by speed [m/s]), and the last slope of the thrust
+    /// excess in Φ² over ω² [ρSv²] (the quasi-steady thrust grows as
+    /// (Φω)²).
+    Tethered {
+        ratio: super::climb::Track,
+        slope: f64,
+    },
 }
 
 /// The largest relative change of Φ from one speed's free trim to the

@@ -252,25 +252,31 @@ mod tests {
         // The level trims and climbs with each speed's set-up shared are
         // the separate trims and climbs along the same grid (both models,
         // both modes; the set-up is deterministic): bit for bit, but for
-        // the corrected free trims, which start from the last speed's trim
-        // and stop below 1e-13 in ᾱ_g0 and Φ (allowed 1e-10 relative on
-        // Φ, ᾱ_g0 and the power, whose slopes in them are O(1)).
+        // the corrected trims, which start from the last speed's trim and
+        // stop below 1e-13 in ᾱ_g0 and Φ (allowed 1e-10 relative on Φ,
+        // ᾱ_g0 and the power, whose slopes in them are O(1)).
         use crate::corrections::{Corrections, Model};
         let speeds: Vec<f64> = (0..40).map(|k| 5.0 + 0.5 * k as f64).collect();
-        for mode in [Mode::Tethered, Mode::Free] {
+        let cases = [Mode::Tethered, Mode::Free]
+            .into_iter()
+            .flat_map(|mode| [0.0, 0.5, 0.9].map(|kappa| (mode, kappa)));
+        for (mode, kappa) in cases {
             for model in [Model::Paper, Model::Corrected(Corrections::ALL)] {
-                let f = Flight::new(pigeon(), stroke(0.5), 1.225, mode)
+                let f = Flight::new(pigeon(), stroke(kappa), 1.225, mode)
                     .unwrap()
                     .with_model(model)
                     .unwrap();
                 let shared = f.level_trims_and_climbs(&speeds);
                 let climbs = f.climbs(&speeds);
                 let both = shared.iter().filter(|(t, c)| t.is_ok() && c.is_some());
-                assert!(both.count() >= 25, "{mode:?} {model:?}");
-                let warm = mode == Mode::Free && model != Model::Paper;
+                // At κ = 0.9 the corrected model has no level trim here
+                // (its best climb is a descent): only its climbs compare.
+                let level = kappa < 0.9 || model == Model::Paper;
+                assert!(both.count() >= 20 || !level, "{mode:?} κ={kappa} {model:?}");
+                let warm = model != Model::Paper;
                 for ((&v, (t, c)), alone) in speeds.iter().zip(&shared).zip(&climbs) {
                     let cold = f.trim(v, 0.0);
-                    let at = format!("{mode:?} {model:?} v = {v}");
+                    let at = format!("{mode:?} κ={kappa} {model:?} v = {v}");
                     match (t, &cold) {
                         (Ok(t), Ok(cold)) if warm => {
                             let close = |x: f64, y: f64| (x - y).abs() <= 1e-10 * y.abs().max(1e-3);

@@ -228,7 +228,8 @@ impl Flight {
                         &built
                     }
                 };
-                let (a0, phi, m) = self.trim_tethered_corrected(ev, omega, alpha0, lift, thrust)?;
+                let (a0, phi, m) =
+                    self.trim_tethered_corrected(ev, v, alpha0, (lift, thrust), warm)?;
                 alpha0 = a0;
                 let a1_mean = self.stroke.mean_twist_gradient;
                 let a1_amp = (1.0 - self.stroke.twist_ratio).abs() * phi * omega;
