@@ -391,6 +391,12 @@ impl Extrapolate for f64 {
     }
 }
 
+impl<const N: usize> Extrapolate for [f64; N] {
+    fn line(self, before: [f64; N], v: f64, v1: f64, v0: f64) -> [f64; N] {
+        std::array::from_fn(|k| self[k].line(before[k], v, v1, v0))
+    }
+}
+
 impl<T: Extrapolate> Track<T> {
     pub(super) fn push(&mut self, v: f64, x: T) {
         self.before = self.last;

@@ -3,6 +3,7 @@
 
 mod bracket;
 
+use super::climb::Track;
 use super::trim::{amplitude_for, NoTrim};
 use super::Flight;
 use crate::corrections;
@@ -59,21 +60,24 @@ impl Flight {
         // bracket's steps of the quasi-steady amplitude, where the bracket
         // looks first; beyond, the bracket decides.
         let near = |phi: f64| quasi_steady.map_or(true, |p| phi <= BRACKET_GROWTH * p);
-        // Along a grid: lift and thrust together from the last speed's trim
-        // and Jacobian, kept where Φ moved by at most WARM_STEP (the same
-        // trim continued, not another root); the cold start below
-        // otherwise.
+        // Along a grid: lift and thrust together from the last two trims,
+        // extrapolated, and the last Jacobian, kept where Φ moved by at most
+        // WARM_STEP from the prediction (the same trim continued, not
+        // another root); the cold start below otherwise.
         let last = warm.as_deref().copied().flatten();
-        if let (Some(s), Some(TrimStart::Free { a, phi, jac })) = (setup, last) {
-            let t = self.trim_free_joint(omega, (lift, thrust), [a, phi], s, Some(jac));
-            let continued = |t: &(f64, f64, wingbeat::Cycle, solve::Jacobian<2>)| {
-                (t.1 / phi - 1.0).abs() <= WARM_STEP && near(t.1)
-            };
-            if let Some((a, phi, c, jac)) = t.filter(continued) {
-                if let Some(w) = warm.as_deref_mut() {
-                    *w = Some(TrimStart::Free { a, phi, jac });
+        if let (Some(s), Some(TrimStart::Free { mut track, jac })) = (setup, last) {
+            if let Some([a, phi]) = track.predict(omega) {
+                let t = self.trim_free_joint(omega, (lift, thrust), [a, phi], s, Some(jac));
+                let continued = |t: &(f64, f64, wingbeat::Cycle, solve::Jacobian<2>)| {
+                    (t.1 / phi - 1.0).abs() <= WARM_STEP && near(t.1)
+                };
+                if let Some((a, phi, c, jac)) = t.filter(continued) {
+                    if let Some(w) = warm.as_deref_mut() {
+                        track.push(omega, [a, phi]);
+                        *w = Some(TrimStart::Free { track, jac });
+                    }
+                    return Ok((a, phi, c));
                 }
-                return Ok((a, phi, c));
             }
         }
         if let Some(w) = warm.as_deref_mut() {
@@ -115,7 +119,9 @@ impl Flight {
             let t = self.trim_free_joint(omega, (lift, thrust), [alpha0, phi], s, None);
             if let Some((a, phi, c, jac)) = t.filter(|t| near(t.1)) {
                 if let Some(w) = warm {
-                    *w = Some(TrimStart::Free { a, phi, jac });
+                    let mut track = Track::default();
+                    track.push(omega, [a, phi]);
+                    *w = Some(TrimStart::Free { track, jac });
                 }
                 return Ok((a, phi, c));
             }
@@ -470,22 +476,19 @@ const JOINT_STEPS: usize = 30;
 /// Where the corrected trims along a grid start.
 #[derive(Debug, Clone, Copy)]
 pub(super) enum TrimStart {
-    /// Free flight: the last trim's mean root angle ᾱ_g0 and flap
-    /// amplitude Φ [rad] and the last Jacobian of its lift and thrust over
+    /// Free flight: the last two trims' mean root angle ᾱ_g0 and flap
+    /// amplitude Φ [rad] (by frequency ω [-], which is 1/v times a
+    /// constant), and the last Jacobian of the lift and thrust over
     /// (ᾱ_g0, Φ).
     Free {
-        a: f64,
-        phi: f64,
+        track: Track<[f64; 2]>,
         jac: solve::Jacobian<2>,
     },
     /// Tethered flight: the last two trims' Φ over their quasi-steady
     /// amplitudes [-] (by speed [m/s]), and the last slope of the thrust
     /// excess in Φ² over ω² [ρSv²] (the quasi-steady thrust grows as
     /// (Φω)²).
-    Tethered {
-        ratio: super::climb::Track,
-        slope: f64,
-    },
+    Tethered { ratio: Track, slope: f64 },
 }
 
 /// The largest relative change of Φ from one speed's free trim to the
