@@ -65,12 +65,19 @@ fn performance(id: &str, mode: Mode, model: Model) -> Value {
 
 /// The speeds that minimise a curve (least power, longest range, best
 /// climb): where a smooth f has its minimum, f changes only by about
-/// f''·δv²/2, so values computed to round-off (1e-16 relative) fix the
-/// minimiser only to about √1e-16 = 1e-8 relative, and a search lands
-/// anywhere within that band depending on the round-off of each trial.
-/// (Measured: a change of the free trim's arithmetic at the 1e-15 level moved
-/// the rock pigeon's free maximum-range speed by 4e-9 relative.)
+/// f''·δv²/2, so values computed to a relative error ε fix the minimiser
+/// only to about √ε, and a search lands anywhere within that band depending
+/// on the error of each trial. The paper's trims are exact to round-off
+/// (ε = 1e-16: 1e-8; measured: a change of the free trim's arithmetic at
+/// the 1e-15 level moved the rock pigeon's free maximum-range speed by
+/// 4e-9 relative), allowed 1e-7.
 const MINIMISER_TOL: f64 = 1e-7;
+
+/// [`MINIMISER_TOL`] for the corrected model, whose trims are iterated to
+/// steps of 1e-13 (ε ≈ 1e-13: √ε ≈ 3e-7; measured: starting the tethered
+/// trims of the searches from their last two moved the rock pigeon's
+/// minimum-power speed by 2.0e-7 relative), allowed 2e-6.
+const MINIMISER_TOL_CORRECTED: f64 = 2e-6;
 
 /// Whether `path` names a minimising speed (see [`MINIMISER_TOL`]).
 fn is_minimiser(path: &str) -> bool {
@@ -80,13 +87,13 @@ fn is_minimiser(path: &str) -> bool {
 }
 
 /// Numbers agree to 1e-9 relative (solver tolerances are 1e-10 and
-/// below), minimising speeds to [`MINIMISER_TOL`]; everything else exactly.
-fn same(a: &Value, b: &Value, path: &str) {
+/// below), minimising speeds to `minimiser_tol`; everything else exactly.
+fn same(a: &Value, b: &Value, path: &str, minimiser_tol: f64) {
     match (a, b) {
         (Value::Number(x), Value::Number(y)) => {
             let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
             let tol = if is_minimiser(path) {
-                MINIMISER_TOL
+                minimiser_tol
             } else {
                 1e-9
             };
@@ -98,7 +105,7 @@ fn same(a: &Value, b: &Value, path: &str) {
         (Value::Array(x), Value::Array(y)) => {
             assert_eq!(x.len(), y.len(), "{path}: length");
             for (k, (p, q)) in x.iter().zip(y).enumerate() {
-                same(p, q, &format!("{path}[{k}]"));
+                same(p, q, &format!("{path}[{k}]"), minimiser_tol);
             }
         }
         (Value::Object(x), Value::Object(y)) => {
@@ -108,7 +115,7 @@ fn same(a: &Value, b: &Value, path: &str) {
                 "{path}: keys"
             );
             for (k, p) in x {
-                same(p, &y[k], &format!("{path}.{k}"));
+                same(p, &y[k], &format!("{path}.{k}"), minimiser_tol);
             }
         }
         _ => assert_eq!(a, b, "{path}"),
@@ -144,7 +151,16 @@ fn golden_performance() {
                 panic!("{path}: {e}; regenerate with FLAPLINE_REGENERATE_GOLDEN=1")
             });
             let golden: Value = serde_json::from_str(&text).unwrap();
-            same(&now, &golden, id);
+            let tol = match model {
+                Model::Paper => MINIMISER_TOL,
+                _ => MINIMISER_TOL_CORRECTED,
+            };
+            same(
+                &now,
+                &golden,
+                &format!("{id} {mode:?} {}", model.name()),
+                tol,
+            );
         }
     }
 }

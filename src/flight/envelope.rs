@@ -8,6 +8,7 @@ use super::corrected_climb::AtSpeed;
 use super::trim::{NoTrim, Trim};
 use super::{Flight, Limit};
 use crate::solve;
+use std::cell::RefCell;
 
 /// A speed and the limit that sets it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -51,7 +52,9 @@ pub(super) const SPEED_TOL: f64 = 1e-10;
 /// Relative tolerance of the minimising speeds of smooth curves (least
 /// power, longest range): a curve known to rounding (1e-16 relative) changes
 /// by only f''·δv²/2 near its minimum, so it fixes the minimiser to about
-/// √1e-16 = 1e-8, and a finer search spends evaluations on rounding.
+/// √1e-16 = 1e-8, and a finer search spends evaluations on rounding. (The
+/// corrected model's trims are iterated to steps of 1e-13, which fix these
+/// speeds only to about √1e-13 ≈ 3e-7.)
 pub(super) const MINIMISER_TOL: f64 = 1e-8;
 
 impl Flight {
@@ -91,7 +94,13 @@ impl Flight {
     /// Level-flight margins at v: power available − required [W] and
     /// c_l,max − largest |c_l| [-] (positive = feasible).
     pub(super) fn level_margins(&self, v: f64) -> (f64, f64) {
-        match self.trim(v, 0.0).ok() {
+        self.level_margins_warm(v, &mut None)
+    }
+
+    /// [`Flight::level_margins`] with the trim started from `level` (the
+    /// corrected model's last trims of a search; updated).
+    fn level_margins_warm(&self, v: f64, level: &mut Option<TrimStart>) -> (f64, f64) {
+        match self.trim_warm(v, 0.0, None, Some(level)).ok() {
             Some(t) => (
                 self.bird.power_available_w - t.power_required,
                 self.bird.max_lift_coefficient - t.max_section_lift,
@@ -101,9 +110,10 @@ impl Flight {
     }
 
     /// Level-flight margin: the smaller of the relative power and stall
-    /// margins (≥ 0 where level flight is possible), and which one it is.
-    fn level_margin(&self, v: f64) -> (f64, Limit) {
-        let (p, s) = self.level_margins(v);
+    /// margins (≥ 0 where level flight is possible), and which one it is,
+    /// the trim started from `level` (updated).
+    fn level_margin(&self, v: f64, level: &mut Option<TrimStart>) -> (f64, Limit) {
+        let (p, s) = self.level_margins_warm(v, level);
         let p = p / self.bird.power_available_w.max(1e-12);
         let s = s / self.bird.max_lift_coefficient;
         if p <= s {
@@ -121,8 +131,11 @@ impl Flight {
     /// side of it.
     pub fn envelope(&self) -> Envelope {
         let speeds = scan_grid();
-        let power = |v: f64| {
-            self.trim(v, 0.0)
+        // The level power at v, the trim started from `level`: each search
+        // below keeps its own, its speeds closing in on its answer (the
+        // corrected trims then start from the search's last two).
+        let power = |v: f64, level: &mut Option<TrimStart>| {
+            self.trim_warm(v, 0.0, None, Some(level))
                 .ok()
                 .map_or(f64::INFINITY, |t| t.power_required)
         };
@@ -141,9 +154,15 @@ impl Flight {
             })
             .unzip();
         let ranges: Vec<f64> = speeds.iter().zip(&powers).map(|(v, p)| p / v).collect();
-        let min_power_speed = solve::minimise_on_values(&speeds, &powers, power, MINIMISER_TOL);
-        let max_range_speed =
-            solve::minimise_on_values(&speeds, &ranges, |v| power(v) / v, MINIMISER_TOL);
+        let (mut search_p, mut search_r) = (None, None);
+        let min_power_speed =
+            solve::minimise_on_values(&speeds, &powers, |v| power(v, &mut search_p), MINIMISER_TOL);
+        let max_range_speed = solve::minimise_on_values(
+            &speeds,
+            &ranges,
+            |v| power(v, &mut search_r) / v,
+            MINIMISER_TOL,
+        );
         let mut neg_climb = |v: f64| {
             self.climb_from(v, &mut start)
                 .map_or(f64::INFINITY, |c| -c.rate)
@@ -165,21 +184,31 @@ impl Flight {
         }) = best_climb
         {
             if rate >= 0.0 {
-                let margin = |v: f64| self.level_margin(v).0;
+                // Each limit's search (the scan from the best climb, then
+                // the root) keeps its own trims to start from.
+                let (below, above) = (RefCell::new(None), RefCell::new(None));
+                let margin_below = |v: f64| self.level_margin(v, &mut below.borrow_mut()).0;
+                let margin_above = |v: f64| self.level_margin(v, &mut above.borrow_mut()).0;
                 let limit_at = |v: f64| LimitedSpeed {
                     value: v,
-                    limited_by: self.level_margin(v).1,
+                    limited_by: self.level_margin(v, &mut None).1,
                 };
                 min_speed = Some(
-                    match speeds.iter().rposition(|&v| v < v_best && margin(v) < 0.0) {
-                        Some(i) => solve::root(margin, speeds[i], v_best, SPEED_TOL)
+                    match speeds
+                        .iter()
+                        .rposition(|&v| v < v_best && margin_below(v) < 0.0)
+                    {
+                        Some(i) => solve::root(margin_below, speeds[i], v_best, SPEED_TOL)
                             .map_or(limit_at(v_best), limit_at),
                         None => limit_at(speeds[0]),
                     },
                 );
                 max_speed = Some(
-                    match speeds.iter().position(|&v| v > v_best && margin(v) < 0.0) {
-                        Some(j) => solve::root(margin, v_best, speeds[j], SPEED_TOL)
+                    match speeds
+                        .iter()
+                        .position(|&v| v > v_best && margin_above(v) < 0.0)
+                    {
+                        Some(j) => solve::root(margin_above, v_best, speeds[j], SPEED_TOL)
                             .map_or(limit_at(v_best), limit_at),
                         None => limit_at(speeds[SCAN_POINTS - 1]),
                     },
