@@ -146,29 +146,38 @@ fn lag_matrices_with<const J: usize>(
 }
 
 /// The inverse of a complex matrix by Gauss–Jordan elimination with
-/// partial pivoting (the lag matrices are diagonally dominant).
+/// partial pivoting (the lag matrices are diagonally dominant): the pivot
+/// by |z|² (the order of |z|, without a square root), its row scaled by
+/// one reciprocal, and the columns left of the pivot, already zero, not
+/// updated.
 fn invert<const N: usize>(mut a: [[Complex; N]; N]) -> [[Complex; N]; N] {
+    let norm2 = |z: Complex| z.re * z.re + z.im * z.im;
     let mut inv = [[Complex::default(); N]; N];
     for (i, row) in inv.iter_mut().enumerate() {
         row[i] = Complex::real(1.0);
     }
     for col in 0..N {
         let p = (col..N)
-            .max_by(|&x, &y| a[x][col].abs().total_cmp(&a[y][col].abs()))
+            .max_by(|&x, &y| norm2(a[x][col]).total_cmp(&norm2(a[y][col])))
             .unwrap_or(col);
         a.swap(col, p);
         inv.swap(col, p);
-        let d = a[col][col];
-        for j in 0..N {
-            a[col][j] = a[col][j] / d;
-            inv[col][j] = inv[col][j] / d;
+        let r = Complex::real(1.0) / a[col][col];
+        for x in a[col][col..].iter_mut() {
+            *x = *x * r;
         }
-        for r in 0..N {
-            if r != col {
-                let f = a[r][col];
-                for j in 0..N {
-                    a[r][j] = a[r][j] - f * a[col][j];
-                    inv[r][j] = inv[r][j] - f * inv[col][j];
+        for x in inv[col].iter_mut() {
+            *x = *x * r;
+        }
+        let (pivot_row, pivot_inv) = (a[col], inv[col]);
+        for (row, (ar, ir)) in a.iter_mut().zip(inv.iter_mut()).enumerate() {
+            if row != col {
+                let f = ar[col];
+                for (x, y) in ar[col..].iter_mut().zip(&pivot_row[col..]) {
+                    *x = *x - f * *y;
+                }
+                for (x, y) in ir.iter_mut().zip(&pivot_inv) {
+                    *x = *x - f * *y;
                 }
             }
         }
