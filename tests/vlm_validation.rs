@@ -196,6 +196,7 @@ fn corrected(finite_chord: bool, finite_amplitude: bool, shed_wake: bool) -> Mod
         shed_wake,
         pitch_rate: false,
         finite_wing_lag: false,
+        oscillating_wake: false,
     })
 }
 

@@ -33,6 +33,7 @@
 use std::f64::consts::PI;
 
 use super::finite_amplitude::{self, Weight, WeightForm};
+use super::oscillating_wake;
 use super::pitch_rate;
 use super::shed_wake::{self, LAGGED_MODES};
 use super::{Complex, Corrections};
@@ -99,7 +100,15 @@ impl Core {
         let k0 = shed_wake::root_reduced_frequency(omega, wing.aspect_ratio());
         let lag = c.shed_wake.then(|| {
             let finite_wing = c.finite_wing_lag.then(|| wing.aspect_ratio());
-            shed_wake::lag_matrices(ae, [1.0, 2.0].map(|j| j * k0), finite_wing)
+            let trailing = c
+                .oscillating_wake
+                .then(|| [1.0, 2.0].map(|j| oscillating_wake::trailing_operator(j * omega.abs())));
+            shed_wake::lag_matrices(
+                ae,
+                [1.0, 2.0].map(|j| j * k0),
+                finite_wing,
+                trailing.as_ref(),
+            )
         });
         let d = &wing.forms().induced_drag.0;
         let mut modes = [(0.0, 0.0, 0.0, [0.0; 4]); LAGGED_MODES];
@@ -421,6 +430,7 @@ mod tests {
             shed_wake,
             pitch_rate: false,
             finite_wing_lag: false,
+            oscillating_wake: false,
         }
     }
 
@@ -471,6 +481,7 @@ mod tests {
         // quasi-steady model, as in shed_wake_vanishes_as_omega_goes_to_zero).
         let fw = Corrections {
             finite_wing_lag: true,
+            oscillating_wake: false,
             ..only(false, true)
         };
         let wing = Wing::new(8.0).unwrap();
@@ -494,6 +505,7 @@ mod tests {
         );
         let off = Corrections {
             finite_wing_lag: true,
+            oscillating_wake: false,
             ..only(true, false)
         };
         assert_eq!(

@@ -12,6 +12,9 @@
 //!   twist rate (vanishes as ω → 0).
 //! - [`finite_wing_lag`]: R.T. Jones' (1940) weaker lag of a finite wing's
 //!   shed wake, in each section's C(k) (vanishes as A → ∞ or ω → 0).
+//! - [`oscillating_wake`]: Sclavounos' (1987) oscillating trailing wake in
+//!   place of Prandtl's quasi-steady induced angle at each harmonic
+//!   (vanishes as ω → 0).
 //!
 //! Signals are a mean plus harmonics, so each correction keeps every cycle
 //! mean in closed form: a complex factor on each harmonic of the Fourier
@@ -26,6 +29,7 @@ mod cycle;
 pub mod finite_amplitude;
 pub mod finite_chord;
 pub mod finite_wing_lag;
+pub mod oscillating_wake;
 pub mod pitch_rate;
 pub mod shed_wake;
 pub mod tethered;
@@ -52,6 +56,10 @@ pub struct Corrections {
     /// in DeLaurier's 1993 form; [`finite_wing_lag`]). Acts only with
     /// `shed_wake`.
     pub finite_wing_lag: bool,
+    /// The oscillating trailing wake of each harmonic (Sclavounos 1987;
+    /// [`oscillating_wake`]) in place of Prandtl's quasi-steady one. Acts
+    /// only with `shed_wake`.
+    pub oscillating_wake: bool,
 }
 
 impl Corrections {
@@ -65,6 +73,7 @@ impl Corrections {
         shed_wake: true,
         pitch_rate: false,
         finite_wing_lag: false,
+        oscillating_wake: false,
     };
 }
 
@@ -119,6 +128,7 @@ impl Model {
                 shed_wake: false,
                 pitch_rate: false,
                 finite_wing_lag: false,
+                oscillating_wake: false,
             },
             Model::Corrected(c) => *c,
         }

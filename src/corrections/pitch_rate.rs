@@ -116,6 +116,7 @@ mod tests {
             shed_wake: true,
             pitch_rate,
             finite_wing_lag: false,
+            oscillating_wake: false,
         }
     }
 

@@ -68,23 +68,25 @@ pub fn lag_matrix(series_aspect: f64, k0: f64) -> [[Complex; LAGGED_MODES]; LAGG
     lag_matrix_with(series_aspect, k0, None, SPAN_POINTS)
 }
 
-/// A complex LAGGED_MODES × LAGGED_MODES matrix.
-type Matrix = [[Complex; LAGGED_MODES]; LAGGED_MODES];
+use super::oscillating_wake::Matrix;
 
 /// [`lag_matrix`] at each of the root reduced frequencies `k0s` (the same
 /// matrices, the modes' sines shared). With `finite_wing` = Some(A) each
 /// section's C(k) is the finite wing's C_A(k) of
-/// [`finite_wing_lag`] (eq. A) for aspect ratio A.
+/// [`finite_wing_lag`] (eq. A) for aspect ratio A. With `trailing` =
+/// Some(N) the quasi-steady trailing operator diag(n) of harmonic j is
+/// replaced by N[j] ([`oscillating_wake`](super::oscillating_wake) eq. N).
 pub fn lag_matrices<const J: usize>(
     series_aspect: f64,
     k0s: [f64; J],
     finite_wing: Option<f64>,
+    trailing: Option<&[Matrix; J]>,
 ) -> [Matrix; J] {
-    lag_matrices_with(series_aspect, k0s, finite_wing, SPAN_POINTS)
+    lag_matrices_with(series_aspect, k0s, finite_wing, trailing, SPAN_POINTS)
 }
 
 fn lag_matrix_with(series_aspect: f64, k0: f64, finite_wing: Option<f64>, points: usize) -> Matrix {
-    let [k] = lag_matrices_with(series_aspect, [k0], finite_wing, points);
+    let [k] = lag_matrices_with(series_aspect, [k0], finite_wing, None, points);
     k
 }
 
@@ -92,6 +94,7 @@ fn lag_matrices_with<const J: usize>(
     series_aspect: f64,
     k0s: [f64; J],
     finite_wing: Option<f64>,
+    trailing: Option<&[Matrix; J]>,
     points: usize,
 ) -> [Matrix; J] {
     let mut gs = [[[Complex::default(); LAGGED_MODES]; LAGGED_MODES]; J];
@@ -133,16 +136,22 @@ fn lag_matrices_with<const J: usize>(
             }
         }
     }
-    gs.map(|g| {
+    let mut out = [[[Complex::default(); LAGGED_MODES]; LAGGED_MODES]; J];
+    for (j, (g, o)) in gs.iter().zip(out.iter_mut()).enumerate() {
         let mut mat = [[Complex::default(); LAGGED_MODES]; LAGGED_MODES];
         for m in 0..LAGGED_MODES {
             for n in 0..LAGGED_MODES {
                 mat[m][n] = g[m.min(n)][m.max(n)].scale(0.5 * series_aspect);
+                match trailing {
+                    Some(t) => mat[m][n] = mat[m][n] + t[j][m][n],
+                    None if m == n => mat[m][m] = mat[m][m] + Complex::real((2 * m + 1) as f64),
+                    None => {}
+                }
             }
-            mat[m][m] = mat[m][m] + Complex::real((2 * m + 1) as f64);
         }
-        invert(mat)
-    })
+        *o = invert(mat);
+    }
+    out
 }
 
 /// The inverse of a complex matrix by Gauss–Jordan elimination with
@@ -490,10 +499,13 @@ mod tests {
     #[test]
     fn finite_wing_lag_matrix_limits() {
         // k0 → 0: the finite wing's C_A = 1 too, K = diag(A_n) exactly.
-        assert_eq!(lag_matrices(8.0, [0.0], Some(6.0))[0], lag_matrix(8.0, 0.0));
+        assert_eq!(
+            lag_matrices(8.0, [0.0], Some(6.0), None)[0],
+            lag_matrix(8.0, 0.0)
+        );
         // A → ∞: C_A → C, the strip lag matrix (to 1e-10).
         for k0 in [0.05, 0.3, 1.0] {
-            let [a] = lag_matrices(8.0, [k0], Some(1e12));
+            let [a] = lag_matrices(8.0, [k0], Some(1e12), None);
             let b = lag_matrix(8.0, k0);
             for (ra, rb) in a.iter().zip(&b) {
                 for (x, y) in ra.iter().zip(rb) {
@@ -504,7 +516,7 @@ mod tests {
         // A finite wing lags less: |1 − K_11/A_1| below the strip value.
         let a1 = 2.0 / 10.0;
         let lag = |k: &Matrix| (Complex::real(1.0) - k[0][0].scale(1.0 / a1)).abs();
-        let [finite] = lag_matrices(8.0, [0.3], Some(8.0));
+        let [finite] = lag_matrices(8.0, [0.3], Some(8.0), None);
         assert!(lag(&finite) < lag(&lag_matrix(8.0, 0.3)) && lag(&finite) > 0.0);
         // The quadrature stays converged with the finite wing's weight.
         for k0 in [0.05, 0.3, 1.0] {

@@ -314,6 +314,7 @@ mod tests {
                 shed_wake: true,
                 pitch_rate: false,
                 finite_wing_lag: false,
+                oscillating_wake: false,
             },
             Corrections {
                 finite_chord: false,
@@ -321,6 +322,7 @@ mod tests {
                 shed_wake: false,
                 pitch_rate: false,
                 finite_wing_lag: false,
+                oscillating_wake: false,
             },
             Corrections {
                 pitch_rate: true,
@@ -332,6 +334,7 @@ mod tests {
                 shed_wake: false,
                 pitch_rate: true,
                 finite_wing_lag: false,
+                oscillating_wake: false,
             },
         ] {
             let wing =

@@ -1,0 +1,510 @@
+//! The oscillating trailing wake: Sclavounos' (1987) unsteady lifting line
+//! in place of Prandtl's quasi-steady induced angle at each harmonic.
+//!
+//! [`shed_wake`](super::shed_wake) lags each section with Theodorsen's
+//! two-dimensional C(k), which holds the section's own shed wake as an
+//! infinite (2-D) sheet, and keeps the trailing wake quasi-steady: the
+//! induced angle of every harmonic is Prandtl's, the operator diag(n) on
+//! the odd modes. Behind an oscillating wing the wake's vorticity at
+//! distance ξ downstream was shed at time t − ξ (time in s/v, ξ and y in
+//! semispans s), so the trailing vortices of a harmonic e^{iνt} (ν = jω,
+//! the harmonic's span-reduced frequency [-]) change phase along the wake,
+//! and the shed (spanwise) vorticity is only a span wide. Sclavounos (1987,
+//! "An unsteady lifting-line theory", J. Eng. Math. 21:201–226) matches the
+//! 2-D unsteady section (the inner problem) to this 3-D wake (the outer
+//! problem); the section then sees, besides its 2-D wake, the 3-D wake's
+//! downwash MINUS its 2-D part. Bird & Ramesh (2021, Theor. Comput. Fluid
+//! Dyn. 35:609–631) re-derive and implement it (public code: H.J.A. Bird,
+//! github.com/hjabird/LiftingLineTheory.jl, src/HarmonicULLT.jl; Bird's
+//! note https://hjab.co.uk/posts/sclavounos-integro-diff-equation quotes
+//! Sclavounos' kernel). This module derives the kernel itself, from
+//! Biot–Savart, checks it against the direct wake integrals in the tests,
+//! and finds it to be Sclavounos' as quoted there (below eq. K). No code
+//! is taken from the public implementation.
+//!
+//! Derivation (for e^{iνt}, free stream U = 1 along +x, wake on x = ξ > 0
+//! in the plane z = 0). The wake is a doublet sheet of strength
+//! μ(ξ, η) = Γ(η)·e^{−iνξ} (the circulation at shedding time), so its
+//! vorticity γ = ẑ × ∇μ is trailing, γ_x = −Γ'(η)e^{−iνξ}, and shed,
+//! γ_y = −iνΓ(η)e^{−iνξ} (opposite to the bound vortex when Γ grows).
+//! Writing Γ = ∫Γ'(η')H(η − η')dη', Biot–Savart gives the upwash at the
+//! line point (0, y) as w(y) = −(1/4π)∫Γ'(η)·K_3D(y − η)dη with, for
+//! Y = y − η' and R = (ξ² + Y²)^{1/2},
+//!
+//! K_3D(Y) = ∫₀^∞ e^{−iνξ}·[Y/R³ + iν·(1 + Y/R)/ξ] dξ.
+//!
+//! The shed term's 1 + sgn Y part, summed over η', is the 2-D sheet of
+//! strength −iνΓ(y)e^{−iνξ} behind the section: exactly the wake that
+//! Theodorsen's C(k) holds (with the near wake resolved on the chord). It
+//! is removed, which is how this correction avoids counting the shed wake
+//! twice; what is left is
+//!
+//! K(Y) = ∫₀^∞ e^{−iνξ}·[Y/R³ + iν·(Y/R − sgn Y)/ξ] dξ = sgn Y·k(ν|Y|)/|Y|,
+//!
+//! k(x) = ∫₀^∞ e^{−ixt}·[(1 + t²)^{−3/2} + ix·((1 + t²)^{−1/2} − 1)/t] dt
+//!      = 1 + ix·∫₀^∞ e^{−ixt}·(√(1 + t²) − 1 − t)/t dt
+//!
+//! (the first term integrated by parts against t/√(1 + t²) − 1). Turning
+//! the path to t = −iτ (the integrand decays in Im t < 0; √(1 + t²) is
+//! √(1 − τ²) for τ < 1 and −i√(τ² − 1) beyond the branch point τ = 1):
+//!
+//! k(x) = e^{−x} − ix·E1(x) + ix·Q(x) − x·R(x),          (eq. K)
+//! Q(x) = ∫₀¹ e^{−xτ}(√(1 − τ²) − 1)/τ dτ,
+//! R(x) = ∫₁^∞ e^{−xτ}(1 − √(1 − τ^{−2})) dτ.
+//!
+//! Steady, k(0) = 1: K = 1/Y, Prandtl's kernel. High frequency, k(x) ≈
+//! −i/(2x) → 0: the 3-D wake looks 2-D near the line, strip theory.
+//! Sclavounos' kernel as Bird's note quotes it, for e^{iωt},
+//! K_S(y) = ½·sgn y·[e^{−ν|y|}/|y| − iν·E1(ν|y|) + ν·P(ν|y|)],
+//! P(x) = ∫₁^∞ e^{−xt}(√(t² − 1) − t)/t dt + i∫₀¹ e^{−xt}(√(1 − t²) − 1)/t dt,
+//! is ½·K of eq. K term by term (P = −R + iQ; his ½ goes with his
+//! normalisation of the integro-differential equation); the version of
+//! HarmonicULLT.jl read here has the last three terms with the other sign
+//! (its convention was not traced). At low frequency the logarithms of
+//! eq. K cancel those of 1/C(k) in the lag matrix, and with
+//! R(0) = π/2 − 1 so do the O(ω) real parts: the finite wing keeps no
+//! O(k ln k) lag of the 2-D wake's far field (the physics of a finite
+//! wing's weaker lag, cf. [`finite_wing_lag`](super::finite_wing_lag)).
+//!
+//! In the lifting line (Γ = 4Σ a_n sin nθ, y = cos θ, units of MODEL.md)
+//! the induced angle α_i = −w of mode n is
+//! α_i,n(θ) = −(n/π)∫₀^π cos nθ'·K(cos θ − cos θ') dθ', which is
+//! n·sin nθ/sin θ for K = 1/Y (Glauert). Its Galerkin projection, as in
+//! the lag matrices, is the trailing operator
+//!
+//! N_mn(ν) = (2/π)∫₀^π sin θ·sin mθ·α_i,n(θ) dθ = n·δ_mn + ΔN_mn(ν) (eq. N)
+//!
+//! with ΔN from the regular part K − 1/Y = sgn Y·(k(ν|Y|) − 1)/|Y| (a jump
+//! and a logarithm at Y = 0, integrated by splitting at θ' = θ and
+//! Gauss–Legendre on u with θ' − θ ∝ u³). ν = 0 gives ΔN = 0 exactly, the
+//! present model bit for bit. Cost: per harmonic, OUTER·2·INNER kernel
+//! values, each one E1 and 2·KERNEL_POINTS exponentials.
+
+use std::f64::consts::PI;
+
+use super::complex::Complex;
+use super::shed_wake::LAGGED_MODES;
+
+/// A complex LAGGED_MODES × LAGGED_MODES matrix.
+pub type Matrix = [[Complex; LAGGED_MODES]; LAGGED_MODES];
+
+/// Euler–Mascheroni constant γ [-].
+const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
+
+/// Gauss–Legendre points of the integrals Q and R of eq. K (each smooth
+/// after its substitution; 16 points agree with 400 to 2e-9 for
+/// 0.001 ≤ x ≤ 12, tested).
+const KERNEL_POINTS: usize = 16;
+/// Outer (θ on 0 < θ < π/2, midpoint rule) and inner (θ' on each side of
+/// θ, Gauss–Legendre on u, θ' − θ ∝ u³) points of eq. N: 32 × 16 agree
+/// with 96 × 96 to 5.2e-5 in every entry at ν ≤ 4 (measured 6.6e-6 at
+/// ν = 0.25, 5.1e-5 at ν = 4; the outer midpoint rule's error, falling as
+/// h⁴; 12 inner points are 2e-3 off), tested.
+const OUTER: usize = 32;
+const INNER: usize = 16;
+
+/// The exponential integral E1(x) = ∫ₓ^∞ e^{−t}/t dt for x > 0: the series
+/// A&S 5.1.11 for x ≤ 2, the continued fraction A&S 5.1.22 (modified
+/// Lentz) beyond; relative error near 1e-15.
+pub fn e1(x: f64) -> f64 {
+    if x <= 2.0 {
+        let mut sum = 0.0;
+        let mut term = 1.0;
+        for k in 1..60 {
+            term *= -x / k as f64;
+            let add = term / k as f64;
+            sum += add;
+            if add.abs() < 1e-17 * sum.abs().max(1e-300) {
+                break;
+            }
+        }
+        -EULER_GAMMA - x.ln() - sum
+    } else {
+        // E1 = e^{−x}/(x + 1 − 1²/(x + 3 − 2²/(x + 5 − …))).
+        let tiny = 1e-300;
+        let mut b = x + 1.0;
+        let mut c = 1.0 / tiny;
+        let mut d = 1.0 / b;
+        let mut h = d;
+        for i in 1..200 {
+            let a = -((i * i) as f64);
+            b += 2.0;
+            d = 1.0 / (a * d + b);
+            c = b + a / c;
+            let del = c * d;
+            h *= del;
+            if (del - 1.0).abs() < 1e-16 {
+                break;
+            }
+        }
+        h * (-x).exp()
+    }
+}
+
+/// Gauss–Legendre nodes and weights on (0, 1), by Newton's method on
+/// P_n (converged to rounding).
+pub fn gauss_legendre<const N: usize>() -> [(f64, f64); N] {
+    let mut out = [(0.0, 0.0); N];
+    let n = N as f64;
+    for (i, o) in out.iter_mut().enumerate() {
+        let mut x = (PI * (i as f64 + 0.75) / (n + 0.5)).cos();
+        let mut dp = 1.0;
+        for _ in 0..100 {
+            let (mut p0, mut p1) = (1.0, x);
+            for k in 2..=N {
+                let kf = k as f64;
+                (p0, p1) = (p1, ((2.0 * kf - 1.0) * x * p1 - (kf - 1.0) * p0) / kf);
+            }
+            dp = n * (x * p1 - p0) / (x * x - 1.0);
+            let dx = p1 / dp;
+            x -= dx;
+            if dx.abs() < 1e-16 {
+                break;
+            }
+        }
+        *o = (0.5 * (1.0 - x), 1.0 / ((1.0 - x * x) * dp * dp));
+    }
+    out
+}
+
+/// The kernel k(x) of eq. K at x = ν|Y| ≥ 0 [-] (k(0) = 1).
+pub fn kernel(x: f64) -> Complex {
+    KernelRule::<KERNEL_POINTS>::new().eval(x)
+}
+
+/// Eq. K's integrals as sums of exponentials, both on 0 < φ < π/2 with
+/// an N-point Gauss–Legendre rule: Q with τ = sin φ,
+/// Q = −∫ e^{−x sin φ}·tan(φ/2)·cos φ dφ; R with τ = 1/sin φ, less its
+/// τ⁻²/2 tail done exactly,
+/// R = (e^{−x} − x·E1(x))/2 + ∫ e^{−x/sin φ}·(1 − cos φ)·cos φ/(2(1 + cos φ)) dφ
+/// (both integrands smooth; the second's cut-off near φ ≈ x is damped by
+/// its φ²/8). Each node is (coefficient, rate) of one exponential.
+struct KernelRule<const N: usize> {
+    q: [(f64, f64); N],
+    r: [(f64, f64); N],
+}
+
+impl<const N: usize> KernelRule<N> {
+    fn new() -> Self {
+        let gl = gauss_legendre::<N>();
+        let (mut q, mut r) = ([(0.0, 0.0); N], [(0.0, 0.0); N]);
+        for ((&(u, w), qi), ri) in gl.iter().zip(&mut q).zip(&mut r) {
+            let phi = 0.5 * PI * u;
+            let (s, c) = phi.sin_cos();
+            let w = 0.5 * PI * w;
+            *qi = (-w * (0.5 * phi).tan() * c, s);
+            *ri = (w * (1.0 - c) * c / (2.0 * (1.0 + c)), 1.0 / s);
+        }
+        KernelRule { q, r }
+    }
+
+    /// k(x) of eq. K.
+    fn eval(&self, x: f64) -> Complex {
+        if x <= 0.0 {
+            return Complex::real(1.0);
+        }
+        let sum = |nodes: &[(f64, f64); N]| -> f64 {
+            nodes.iter().map(|&(a, rate)| a * (-x * rate).exp()).sum()
+        };
+        let (ex, e1x) = ((-x).exp(), e1(x));
+        let r = 0.5 * (ex - x * e1x) + sum(&self.r);
+        Complex::new(ex - x * r, x * (sum(&self.q) - e1x))
+    }
+}
+
+/// The trailing operator N(ν) of eq. N at span-reduced frequency ν ≥ 0 [-].
+pub fn trailing_operator(nu: f64) -> Matrix {
+    trailing_operator_with::<OUTER, INNER, KERNEL_POINTS>(nu)
+}
+
+/// Eq. N with P outer midpoint points, Q inner Gauss–Legendre points on
+/// each side of θ and the kernel's rule of K points.
+fn trailing_operator_with<const P: usize, const Q: usize, const K: usize>(nu: f64) -> Matrix {
+    let mut n_op = [[Complex::default(); LAGGED_MODES]; LAGGED_MODES];
+    for (m, row) in n_op.iter_mut().enumerate() {
+        row[m] = Complex::real((2 * m + 1) as f64);
+    }
+    if nu <= 0.0 {
+        return n_op;
+    }
+    let inner = gauss_legendre::<Q>();
+    let rule = KernelRule::<K>::new();
+    let h = 0.5 * PI / P as f64;
+    for i in 0..P {
+        let theta = (i as f64 + 0.5) * h;
+        let y = theta.cos();
+        // Δα_n(θ)·(−π/n) = ∫₀^π cos nθ'·(K − 1/Y) dθ', split at θ' = θ.
+        let mut dalpha = [Complex::default(); LAGGED_MODES];
+        for (lo, len) in [(theta, -theta), (theta, PI - theta)] {
+            for &(u, w) in &inner {
+                let t = lo + len * u * u * u;
+                let jac = (3.0 * len * u * u).abs() * w;
+                let big_y = y - t.cos();
+                let reg = (rule.eval(nu * big_y.abs()) - Complex::real(1.0)).scale(jac / big_y);
+                for (n, d) in dalpha.iter_mut().enumerate() {
+                    let nf = (2 * n + 1) as f64;
+                    *d = *d + reg.scale((nf * t).cos());
+                }
+            }
+        }
+        // (2/π)·2·∫₀^{π/2} sin θ sin mθ·(−n/π)·(…) (symmetric about π/2).
+        let s = theta.sin();
+        for (m, row) in n_op.iter_mut().enumerate() {
+            let sm = ((2 * m + 1) as f64 * theta).sin();
+            for (n, x) in row.iter_mut().enumerate() {
+                let nf = (2 * n + 1) as f64;
+                *x = *x + dalpha[n].scale(-4.0 / PI * h * s * sm * nf / PI);
+            }
+        }
+    }
+    n_op
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn e1_matches_its_table() {
+        // A&S table 5.1 (E1(1) = 0.219383934, E1(0.5) = 0.559773595,
+        // x·e^x·E1(x) at x = 2, 5: 0.722265723, 0.852110880): their 9
+        // digits, allowed 2e-9 relative.
+        for (x, v) in [
+            (1.0, 0.219_383_934),
+            (0.5, 0.559_773_595),
+            (2.0, 0.722_657_234 / (2.0 * 2f64.exp())),
+            (5.0, 0.852_110_880 / (5.0 * 5f64.exp())),
+        ] {
+            assert!((e1(x) / v - 1.0).abs() < 2e-9, "E1({x}) = {}", e1(x));
+        }
+        // Continuity across the switch at x = 2 (both forms near 1e-15).
+        assert!((e1(2.0 - 1e-12) / e1(2.0 + 1e-12) - 1.0).abs() < 1e-10);
+    }
+    /// e^z and √z (principal) for the tests' complex path.
+    fn cexp(z: Complex) -> Complex {
+        let (s, c) = z.im.sin_cos();
+        Complex::new(c, s).scale(z.re.exp())
+    }
+    fn csqrt(z: Complex) -> Complex {
+        let r = z.abs();
+        let re = (0.5 * (r + z.re)).sqrt();
+        let im = (0.5 * (r - z.re)).sqrt().copysign(z.im);
+        Complex::new(re, im)
+    }
+
+    /// Y·K(Y) at ν = x, Y = 1 directly from the Biot–Savart form (the
+    /// 3-D wake minus its 2-D sheet), ∫₀^∞ e^{−ixξ}[1/R³ + ix(1/R − 1)/ξ]dξ,
+    /// R = √(1 + ξ²), on the ray ξ = r·e^{−iπ/4} (the integrand is
+    /// analytic between it and the real axis, the branch points ±i are off
+    /// both, and e^{−ixξ} decays on it), Simpson on 0 < r < 60/x.
+    fn kernel_direct(x: f64) -> Complex {
+        let dir = Complex::new(1.0, -1.0).scale(std::f64::consts::FRAC_1_SQRT_2);
+        let f = |r: f64| {
+            if r == 0.0 {
+                return dir; // 1/R³ = 1 and (1/R − 1)/ξ = 0 at ξ = 0.
+            }
+            let xi = dir.scale(r);
+            let one = Complex::real(1.0);
+            let rr = csqrt(one + xi * xi);
+            let inv_r = one / rr;
+            let term = inv_r * inv_r * inv_r + Complex::new(0.0, x) * (inv_r - one) / xi;
+            cexp(Complex::new(0.0, -x) * xi) * term * dir
+        };
+        let simpson = |a: f64, b: f64, n: usize| {
+            let h = (b - a) / n as f64;
+            let mut s = f(a) + f(b);
+            for i in 1..n {
+                s = s + f(a + i as f64 * h).scale(if i % 2 == 1 { 4.0 } else { 2.0 });
+            }
+            s.scale(h / 3.0)
+        };
+        let top = 60.0 / x;
+        simpson(0.0, 20.0, 4000) + simpson(20.0, top.max(40.0), 20000)
+    }
+
+    #[test]
+    fn kernel_is_the_direct_wake_integral() {
+        // Eq. K (contour turned to τ, integrals Q and R) against the
+        // Biot–Savart integrand on another path: agreement to 1e-8 (the
+        // direct Simpson rule's error; eq. K's own is near 1e-12).
+        for x in [0.01, 0.1, 0.5, 1.0, 2.0, 4.0, 8.0] {
+            let (k, d) = (kernel(x), kernel_direct(x));
+            assert!((k - d).abs() < 1e-8, "x = {x}: {k:?} vs {d:?}");
+        }
+    }
+
+    #[test]
+    fn kernel_is_sclavounos_kernel() {
+        // Sclavounos' (1987) kernel as quoted in Bird's note (module doc),
+        // 2|y|·K_S/sgn y = e^{−x} − ix·E1(x) + x·P(x), with P by the
+        // midpoint rule in its own variables (t = 1 + v² on t > 1, v < 8
+        // where e^{−x t} < e^{−64 x}, enough for x ≥ 0.5; t = 1 − v² on
+        // t < 1): agreement to 1e-6 (the midpoint rule's error).
+        let mid = |f: &dyn Fn(f64) -> f64, a: f64, b: f64, n: usize| {
+            let h = (b - a) / n as f64;
+            (0..n).map(|i| f(a + (i as f64 + 0.5) * h)).sum::<f64>() * h
+        };
+        for x in [0.5, 1.0, 2.0, 4.0] {
+            let p_re = mid(
+                &|v: f64| {
+                    let t = 1.0 + v * v;
+                    (-x * t).exp() * ((t * t - 1.0).sqrt() - t) / t * 2.0 * v
+                },
+                0.0,
+                8.0,
+                200_000,
+            );
+            let p_im = mid(
+                &|v: f64| {
+                    let t = 1.0 - v * v;
+                    (-x * t).exp() * ((1.0 - t * t).sqrt() - 1.0) / t * 2.0 * v
+                },
+                0.0,
+                1.0,
+                200_000,
+            );
+            let ks = Complex::new((-x).exp() + x * p_re, -x * e1(x) + x * p_im);
+            let k = kernel(x);
+            assert!((k - ks).abs() < 1e-6, "x = {x}: {k:?} vs {ks:?}");
+        }
+    }
+
+    #[test]
+    fn kernel_limits_and_quadrature() {
+        // x → 0: Prandtl's kernel, k → 1 with k − 1 = O(x ln x).
+        assert_eq!(kernel(0.0), Complex::real(1.0));
+        let x = 1e-6;
+        let d = (kernel(x) - Complex::real(1.0)).abs();
+        assert!(d < 2.0 * x * (1.0 / x).ln() && d > 0.0, "{d}");
+        // x → ∞: the strip limit, k ≈ −i/(2x) (from the τ → 0 end of Q;
+        // the next term is O(x⁻²)): within 1 % at x = 50.
+        let k = kernel(50.0);
+        let want = Complex::new(0.0, -1.0 / 100.0);
+        assert!((k - want).abs() < 0.01 * want.abs(), "{k:?}");
+        // The 16-point rule of Q and R against 400 points: 2e-9
+        // (measured at most 8.3e-10, at x = 0.3; N needs about 1e-6).
+        let fine = KernelRule::<400>::new();
+        for x in [0.001, 0.01, 0.3, 1.0, 3.0, 12.0] {
+            let d = (kernel(x) - fine.eval(x)).abs();
+            assert!(d < 2e-9, "x = {x}: {d}");
+        }
+    }
+
+    #[test]
+    fn gauss_legendre_is_exact_for_polynomials() {
+        // 8 points integrate u^15 exactly on (0, 1): 1/16 to rounding.
+        let s: f64 = gauss_legendre::<8>()
+            .iter()
+            .map(|(u, w)| w * u.powi(15))
+            .sum();
+        assert!((s - 1.0 / 16.0).abs() < 1e-15, "{s}");
+    }
+
+    #[test]
+    fn trailing_operator_limits() {
+        // ν = 0: Prandtl's diag(n) exactly (the present model bit for bit).
+        let n = trailing_operator(0.0);
+        for (m, row) in n.iter().enumerate() {
+            for (j, x) in row.iter().enumerate() {
+                let want = if m == j { (2 * m + 1) as f64 } else { 0.0 };
+                assert_eq!(*x, Complex::real(want));
+            }
+        }
+        // ν → 0: ΔN = O(ν ln ν) (the kernel's k − 1): below 3ν·ln(1/ν)
+        // at ν = 1e-4 in every entry, and not zero.
+        let nu = 1e-4;
+        let n = trailing_operator(nu);
+        for (m, row) in n.iter().enumerate() {
+            for (j, x) in row.iter().enumerate() {
+                let want = if m == j { (2 * m + 1) as f64 } else { 0.0 };
+                let d = (*x - Complex::real(want)).abs();
+                assert!(d < 3.0 * nu * (1.0 / nu).ln(), "{m} {j}: {d}");
+            }
+        }
+        assert!((n[0][0] - Complex::real(1.0)).abs() > 0.0);
+        // ν → ∞: the strip limit, N → 0 (k → 0 at every |Y| but
+        // |Y| ≲ 1/ν): |N_11| falls as ν grows.
+        let n11 = |nu: f64| trailing_operator(nu)[0][0].abs();
+        let (a, b, c) = (n11(1.0), n11(10.0), n11(100.0));
+        assert!(a > b && b > c && c < 0.1, "{a} {b} {c}");
+    }
+
+    #[test]
+    fn trailing_operator_quadrature_is_converged() {
+        // 32 outer × 16 inner points against 96 × 96: 1e-4 in every entry
+        // (entries of size 0.1 to 7; measured at most 5.1e-5, at ν = 4), at
+        // the harmonics' ν of the table (ω ≤ 2). A change of 1e-4 in N
+        // moves a load by about 1e-5 of itself.
+        for nu in [0.25, 1.0, 3.0, 4.0] {
+            let a = trailing_operator(nu);
+            let b = trailing_operator_with::<96, 96, KERNEL_POINTS>(nu);
+            for (ra, rb) in a.iter().zip(&b) {
+                for (x, y) in ra.iter().zip(rb) {
+                    assert!((*x - *y).abs() < 1e-4, "ν = {nu}: {x:?} vs {y:?}");
+                }
+            }
+        }
+    }
+    #[test]
+    fn the_corrected_model_with_the_oscillating_wake() {
+        use crate::corrections::{analyse_corrected, Corrections};
+        use crate::lifting_line::Wing;
+        use crate::wingbeat::Wingbeat;
+        let beat = |omega: f64| {
+            Wingbeat {
+                omega,
+                flap_amplitude: 0.3,
+                twist_ratio: 0.4,
+                mean_root_twist: 0.06,
+                ..Default::default()
+            }
+            .kinematics()
+        };
+        let on = Corrections {
+            oscillating_wake: true,
+            ..Corrections::ALL
+        };
+        let strip = Corrections::ALL;
+        let qs = Corrections {
+            shed_wake: false,
+            ..Corrections::ALL
+        };
+        let wing = Wing::new(8.0).unwrap();
+        // ω → 0: the correction's change of the power is first order in ω
+        // (the logarithms of eq. K and of 1/C(k) are out of phase with the
+        // heave rate; measured 0.134·ω of the power at A = 8): between
+        // 0.05ω and 0.2ω. The lift changes only through the flap angle's
+        // weight cos ϕ, at higher order (measured 1.2e-11 at ω = 0.01):
+        // below 1e-9 of it.
+        for omega in [1e-2, 1e-4, 1e-6] {
+            let (a, b) = (
+                analyse_corrected(&wing, &beat(omega), on),
+                analyse_corrected(&wing, &beat(omega), strip),
+            );
+            let rel = (a.mean.power - b.mean.power).abs() / b.mean.power.abs();
+            assert!(
+                rel < 0.2 * omega && rel > 0.05 * omega,
+                "ω = {omega}: {rel}"
+            );
+            let rel = (a.mean.lift - b.mean.lift).abs() / b.mean.lift.abs();
+            assert!(rel < 1e-9, "ω = {omega}: {rel}");
+        }
+        // At ω = 1 the lag is weaker than strip Theodorsen's: the power
+        // moves towards the quasi-steady value.
+        let p = |c| analyse_corrected(&wing, &beat(1.0), c).mean.power;
+        let (p_on, p_strip, p_qs) = (p(on), p(strip), p(qs));
+        assert!(
+            (p_on - p_qs).abs() < (p_strip - p_qs).abs(),
+            "{p_on} {p_strip} {p_qs}"
+        );
+        // Without the shed wake it does nothing.
+        let off = Corrections {
+            oscillating_wake: true,
+            ..qs
+        };
+        assert_eq!(
+            analyse_corrected(&wing, &beat(1.0), off).mean,
+            analyse_corrected(&wing, &beat(1.0), qs).mean
+        );
+    }
+}

@@ -1,0 +1,252 @@
+//! The oscillating-wake correction (`corrections::oscillating_wake`)
+//! measured against issue #12's goals with the stored VLM values of
+//! tests/validation/vlm_closed_form.csv (no VLM run: the corrected model is
+//! recomputed for each case, seconds).
+//!
+//! The counts are printed (`cargo test --release --test
+//! oscillating_wake_goals -- --nocapture`); the test asserts that the
+//! recomputed baseline ([`Corrections::ALL`]) is the stored one, so that the
+//! comparison is with the table's model, and that the correction changes
+//! the means.
+
+use flapline::corrections::{self, Corrections, Model};
+use flapline::wingbeat::{Kinematics, Wingbeat};
+
+/// Mean root twist ᾱ_g0 of the table [rad] (tests/vlm_validation.rs).
+const ALPHA: f64 = 0.05;
+/// Issue #12's goal region ω = 0.25–1.5 and goals [%]: |ΔL|, |ΔP| ≤ 4,
+/// |ΔT*| ≤ 8 (of max(|P|, |T_f|)).
+const GOAL_OMEGA: (f64, f64) = (0.25, 1.5);
+const GOAL: [f64; 3] = [4.0, 8.0, 4.0];
+
+/// The wingbeat of a table case (as `wingbeat` in tests/vlm_validation.rs).
+fn wingbeat(phi: f64, omega: f64, kappa: f64) -> Kinematics {
+    Wingbeat {
+        omega,
+        flap_amplitude: phi,
+        twist_ratio: kappa,
+        mean_root_twist: ALPHA,
+        ..Default::default()
+    }
+    .kinematics()
+}
+
+/// Lift, flapping thrust ⟨T⟩ − T_glide and power [ρSv², ρSv², ρSv³].
+type Means = [f64; 3];
+
+struct Case {
+    a: f64,
+    phi: f64,
+    omega: f64,
+    kappa: f64,
+    vlm: Means,
+    /// The stored corrected ΔL, ΔT*, ΔP [%].
+    stored: [f64; 3],
+}
+
+fn cases() -> Vec<Case> {
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/validation/vlm_closed_form.csv"),
+    )
+    .expect("the stored validation table");
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| *h == name)
+            .unwrap_or_else(|| panic!("column {name}"))
+    };
+    let idx = [
+        "A",
+        "phi",
+        "omega",
+        "kappa",
+        "lift_vlm",
+        "thrust_vlm",
+        "glide_thrust_vlm",
+        "power_vlm",
+        "dL_corr_pct",
+        "dT_corr_pct_of_max_P_T",
+        "dP_corr_pct",
+    ]
+    .map(col);
+    lines
+        .filter(|l| !l.is_empty())
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            let x = |i: usize| -> f64 { f[idx[i]].parse().expect("a number") };
+            Case {
+                a: x(0),
+                phi: x(1),
+                omega: x(2),
+                kappa: x(3),
+                vlm: [x(4), x(5) - x(6), x(7)],
+                stored: [x(8), x(9), x(10)],
+            }
+        })
+        .collect()
+}
+
+fn means(c: &Case, model: Model) -> Means {
+    let wing = corrections::wing(c.a, model).expect("valid aspect ratio");
+    let r = corrections::analyse(&wing, &wingbeat(c.phi, c.omega, c.kappa), model);
+    [r.mean.lift, r.mean.thrust - r.glide_thrust, r.mean.power]
+}
+
+/// ΔL, ΔT* (of max(|P|, |T_f|)), ΔP of `m` from the VLM [%].
+fn differences(m: &Means, vlm: &Means) -> [f64; 3] {
+    let t_ref = vlm[2].abs().max(vlm[1].abs());
+    [
+        100.0 * (m[0] - vlm[0]) / vlm[0].abs(),
+        100.0 * (m[1] - vlm[1]) / t_ref,
+        100.0 * (m[2] - vlm[2]) / vlm[2].abs(),
+    ]
+}
+
+fn meets(d: &[f64; 3]) -> bool {
+    d.iter().zip(GOAL).all(|(d, g)| d.abs() <= g)
+}
+
+/// The goal-region count and the worst |ΔL|, |ΔT*|, |ΔP| of `model`, with
+/// the per-case differences.
+fn score(cases: &[Case], model: Model) -> (usize, [f64; 3], Vec<[f64; 3]>) {
+    let mut worst = [0.0_f64; 3];
+    let mut count = 0;
+    let mut all = Vec::new();
+    for c in cases {
+        let d = differences(&means(c, model), &c.vlm);
+        all.push(d);
+        if (GOAL_OMEGA.0..=GOAL_OMEGA.1).contains(&c.omega) {
+            count += meets(&d) as usize;
+            for (w, x) in worst.iter_mut().zip(d) {
+                *w = w.max(x.abs());
+            }
+        }
+    }
+    (count, worst, all)
+}
+
+#[test]
+fn oscillating_wake_against_the_stored_vlm() {
+    let cases = cases();
+    assert_eq!(cases.len(), 78);
+    let base = Model::Corrected(Corrections::ALL);
+    let (n0, w0, d0) = score(&cases, base);
+    // The recomputed baseline is the stored one (the CSV's 6 digits).
+    for (c, d) in cases.iter().zip(&d0) {
+        for (x, y) in d.iter().zip(c.stored) {
+            assert!(
+                (x - y).abs() < 1e-4,
+                "A = {}, ω = {}: {x} vs {y}",
+                c.a,
+                c.omega
+            );
+        }
+    }
+    let goal_cases = cases
+        .iter()
+        .filter(|c| (GOAL_OMEGA.0..=GOAL_OMEGA.1).contains(&c.omega))
+        .count();
+    println!("baseline (Corrections::ALL): {n0}/{goal_cases}, worst |ΔL| {:.2} %, |ΔT*| {:.2} %, |ΔP| {:.2} %", w0[0], w0[1], w0[2]);
+    let ow = Model::Corrected(Corrections {
+        oscillating_wake: true,
+        ..Corrections::ALL
+    });
+    let (n1, w1, d1) = score(&cases, ow);
+    println!("with oscillating_wake:       {n1}/{goal_cases}, worst |ΔL| {:.2} %, |ΔT*| {:.2} %, |ΔP| {:.2} %", w1[0], w1[1], w1[2]);
+    println!("case (A, Φ, ω, κ): ΔL, ΔT*, ΔP baseline -> with the correction [%]");
+    let mut lost = 0;
+    for ((c, a), b) in cases.iter().zip(&d0).zip(&d1) {
+        let goal = (GOAL_OMEGA.0..=GOAL_OMEGA.1).contains(&c.omega);
+        let mark = match (goal, meets(a), meets(b)) {
+            (false, ..) => "  (outside the goal region)",
+            (true, false, true) => "  fixed",
+            (true, true, false) => {
+                lost += 1;
+                "  LOST"
+            }
+            (true, false, false) => "  still missing",
+            (true, true, true) => "",
+        };
+        println!(
+            "{:>4} {:.2} {:>4} {:.1}: {:+6.1} {:+6.1} {:+6.1} -> {:+6.1} {:+6.1} {:+6.1}{mark}",
+            c.a, c.phi, c.omega, c.kappa, a[0], a[1], a[2], b[0], b[1], b[2]
+        );
+    }
+    println!("lost {lost} of the {n0} passing cases");
+    // Variants (reported, not tuned): with the pitch-rate correction too,
+    // and without the finite-amplitude correction.
+    for (name, c) in [
+        (
+            "oscillating_wake + pitch_rate",
+            Corrections {
+                oscillating_wake: true,
+                pitch_rate: true,
+                ..Corrections::ALL
+            },
+        ),
+        (
+            "quasi-steady corrected (no shed_wake)",
+            Corrections {
+                shed_wake: false,
+                ..Corrections::ALL
+            },
+        ),
+        (
+            "pitch_rate alone (no oscillating_wake)",
+            Corrections {
+                pitch_rate: true,
+                ..Corrections::ALL
+            },
+        ),
+    ] {
+        let (n, w, d) = score(&cases, Model::Corrected(c));
+        println!(
+            "{name}: {n}/{goal_cases}, worst |ΔL| {:.2} %, |ΔT*| {:.2} %, |ΔP| {:.2} %",
+            w[0], w[1], w[2]
+        );
+        for ((c, a), b) in cases.iter().zip(&d0).zip(&d) {
+            if (GOAL_OMEGA.0..=GOAL_OMEGA.1).contains(&c.omega) {
+                println!(
+                    "  {:>4} {:.2} {:>4} {:.1}: {:+6.1} {:+6.1} {:+6.1} -> {:+6.1} {:+6.1} {:+6.1}{}",
+                    c.a, c.phi, c.omega, c.kappa, a[0], a[1], a[2], b[0], b[1], b[2],
+                    if meets(b) { "" } else { "  miss" }
+                );
+            }
+        }
+    }
+    // The set-up's cost per frequency (printed, not asserted: the machine
+    // is shared).
+    let wing = corrections::wing(8.0, base).expect("A = 8");
+    for (name, c) in [
+        ("ALL", Corrections::ALL),
+        (
+            "ALL + oscillating_wake",
+            Corrections {
+                oscillating_wake: true,
+                ..Corrections::ALL
+            },
+        ),
+    ] {
+        let t = std::time::Instant::now();
+        let runs = 200;
+        for i in 0..runs {
+            let s = corrections::setup(&wing, 1.0 + 1e-3 * i as f64, Model::Corrected(c));
+            std::hint::black_box(s);
+        }
+        println!(
+            "set-up {name}: {:.1} µs per frequency",
+            t.elapsed().as_secs_f64() * 1e6 / runs as f64
+        );
+    }
+    // The correction acts: it moves the means at ω ≥ 0.25.
+    let moved = d0
+        .iter()
+        .zip(&d1)
+        .zip(&cases)
+        .filter(|((a, b), c)| c.omega >= 0.25 && (a[2] - b[2]).abs() > 0.01)
+        .count();
+    assert!(moved > 0);
+}
