@@ -25,8 +25,9 @@
 //! With the shed wake the harmonic part of (a_1, a_3, …, a_{2M−1}),
 //! M = LAGGED_MODES, is K·(d_1, …) with the lag matrix K of
 //! `shed_wake::lag_matrix` (each section lagged at its own reduced
-//! frequency); higher modes, side force, moments and the largest section
-//! lift stay quasi-steady (on the corrected wing).
+//! frequency; with the oscillating wake, `oscillating_wake` eq. N in
+//! place of Prandtl's diag(n) in K); higher modes, side force, moments
+//! and the largest section lift stay quasi-steady (on the corrected wing).
 //! The glide thrust is −cos ϕ̄·D_i(ᾱ0, ᾱ1): the same wing at the mean
 //! angles and mean flap angle, not flapping.
 

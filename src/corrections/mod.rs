@@ -63,10 +63,11 @@ pub struct Corrections {
 }
 
 impl Corrections {
-    /// The corrected model's corrections: all but the pitch rate and the
-    /// finite wing's lag, which take it further from the lattice
-    /// ([`pitch_rate`]; [`finite_wing_lag`]: 27 of the 60 goal-region
-    /// cases within issue #12's goals, against 50).
+    /// The corrected model's corrections: all but the pitch rate, the
+    /// finite wing's lag and the oscillating wake, which take it further
+    /// from the lattice ([`pitch_rate`]; [`finite_wing_lag`]: 27 of the 60
+    /// goal-region cases within issue #12's goals, against 50;
+    /// [`oscillating_wake`]: 13, or 27 with the pitch rate).
     pub const ALL: Corrections = Corrections {
         finite_chord: true,
         finite_amplitude: true,

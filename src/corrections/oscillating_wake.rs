@@ -16,7 +16,7 @@
 //! downwash MINUS its 2-D part. Bird & Ramesh (2021, Theor. Comput. Fluid
 //! Dyn. 35:609–631) re-derive and implement it (public code: H.J.A. Bird,
 //! github.com/hjabird/LiftingLineTheory.jl, src/HarmonicULLT.jl; Bird's
-//! note https://hjab.co.uk/posts/sclavounos-integro-diff-equation quotes
+//! note <https://hjab.co.uk/posts/sclavounos-integro-diff-equation> quotes
 //! Sclavounos' kernel). This module derives the kernel itself, from
 //! Biot–Savart, checks it against the direct wake integrals in the tests,
 //! and finds it to be Sclavounos' as quoted there (below eq. K). No code
