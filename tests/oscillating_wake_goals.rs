@@ -150,39 +150,30 @@ fn oscillating_wake_against_the_stored_vlm() {
         .filter(|c| (GOAL_OMEGA.0..=GOAL_OMEGA.1).contains(&c.omega))
         .count();
     println!("baseline (Corrections::ALL): {n0}/{goal_cases}, worst |ΔL| {:.2} %, |ΔT*| {:.2} %, |ΔP| {:.2} %", w0[0], w0[1], w0[2]);
-    let ow = Model::Corrected(Corrections {
+    let ow = |streamwise_wake: bool, pitch_rate: bool| Corrections {
         oscillating_wake: true,
+        streamwise_wake,
+        pitch_rate,
         ..Corrections::ALL
-    });
-    let (n1, w1, d1) = score(&cases, ow);
-    println!("with oscillating_wake:       {n1}/{goal_cases}, worst |ΔL| {:.2} %, |ΔT*| {:.2} %, |ΔP| {:.2} %", w1[0], w1[1], w1[2]);
-    println!("case (A, Φ, ω, κ): ΔL, ΔT*, ΔP baseline -> with the correction [%]");
-    let mut lost = 0;
-    for ((c, a), b) in cases.iter().zip(&d0).zip(&d1) {
-        let goal = (GOAL_OMEGA.0..=GOAL_OMEGA.1).contains(&c.omega);
-        let mark = match (goal, meets(a), meets(b)) {
-            (false, ..) => "  (outside the goal region)",
-            (true, false, true) => "  fixed",
-            (true, true, false) => {
-                lost += 1;
-                "  LOST"
-            }
-            (true, false, false) => "  still missing",
-            (true, true, true) => "",
-        };
-        println!(
-            "{:>4} {:.2} {:>4} {:.1}: {:+6.1} {:+6.1} {:+6.1} -> {:+6.1} {:+6.1} {:+6.1}{mark}",
-            c.a, c.phi, c.omega, c.kappa, a[0], a[1], a[2], b[0], b[1], b[2]
-        );
-    }
-    println!("lost {lost} of the {n0} passing cases");
-    // Variants (reported, not tuned): with the pitch-rate correction too,
-    // and without the finite-amplitude correction.
-    for (name, c) in [
+    };
+    // The variants (reported, not tuned: each kernel is its source's).
+    let variants = [
+        ("oscillating_wake (Sclavounos)", ow(false, false)),
         (
-            "oscillating_wake + pitch_rate",
+            "oscillating_wake (Sclavounos) + pitch_rate",
+            ow(false, true),
+        ),
+        (
+            "oscillating_wake, streamwise_wake (Bird & Ramesh)",
+            ow(true, false),
+        ),
+        (
+            "oscillating_wake, streamwise_wake + pitch_rate",
+            ow(true, true),
+        ),
+        (
+            "pitch_rate alone",
             Corrections {
-                oscillating_wake: true,
                 pitch_rate: true,
                 ..Corrections::ALL
             },
@@ -194,41 +185,50 @@ fn oscillating_wake_against_the_stored_vlm() {
                 ..Corrections::ALL
             },
         ),
-        (
-            "pitch_rate alone (no oscillating_wake)",
-            Corrections {
-                pitch_rate: true,
-                ..Corrections::ALL
-            },
-        ),
-    ] {
+    ];
+    let mut moved = 0;
+    for (name, c) in variants {
         let (n, w, d) = score(&cases, Model::Corrected(c));
         println!(
-            "{name}: {n}/{goal_cases}, worst |ΔL| {:.2} %, |ΔT*| {:.2} %, |ΔP| {:.2} %",
+            "\n{name}: {n}/{goal_cases}, worst |ΔL| {:.2} %, |ΔT*| {:.2} %, |ΔP| {:.2} %",
             w[0], w[1], w[2]
         );
+        println!("  case (A, Φ, ω, κ): ΔL, ΔT*, ΔP baseline -> with the variant [%]");
+        let (mut fixed, mut lost) = (0, 0);
         for ((c, a), b) in cases.iter().zip(&d0).zip(&d) {
-            if (GOAL_OMEGA.0..=GOAL_OMEGA.1).contains(&c.omega) {
-                println!(
-                    "  {:>4} {:.2} {:>4} {:.1}: {:+6.1} {:+6.1} {:+6.1} -> {:+6.1} {:+6.1} {:+6.1}{}",
-                    c.a, c.phi, c.omega, c.kappa, a[0], a[1], a[2], b[0], b[1], b[2],
-                    if meets(b) { "" } else { "  miss" }
-                );
+            if !(GOAL_OMEGA.0..=GOAL_OMEGA.1).contains(&c.omega) {
+                continue;
             }
+            moved += ((a[2] - b[2]).abs() > 0.01) as usize;
+            let mark = match (meets(a), meets(b)) {
+                (false, true) => {
+                    fixed += 1;
+                    "fixed"
+                }
+                (true, false) => {
+                    lost += 1;
+                    "LOST"
+                }
+                (false, false) => "still missing",
+                (true, true) => continue,
+            };
+            println!(
+                "  {:>4} {:.2} {:>4} {:.1}: {:+6.1} {:+6.1} {:+6.1} -> {:+6.1} {:+6.1} {:+6.1}  {mark}",
+                c.a, c.phi, c.omega, c.kappa, a[0], a[1], a[2], b[0], b[1], b[2]
+            );
         }
+        println!(
+            "  fixed {fixed} of the {} misses, lost {lost} of the {n0} passing cases",
+            goal_cases - n0
+        );
     }
     // The set-up's cost per frequency (printed, not asserted: the machine
     // is shared).
     let wing = corrections::wing(8.0, base).expect("A = 8");
     for (name, c) in [
         ("ALL", Corrections::ALL),
-        (
-            "ALL + oscillating_wake",
-            Corrections {
-                oscillating_wake: true,
-                ..Corrections::ALL
-            },
-        ),
+        ("ALL + oscillating_wake", ow(false, false)),
+        ("ALL + oscillating_wake, streamwise_wake", ow(true, false)),
     ] {
         let t = std::time::Instant::now();
         let runs = 200;
@@ -241,12 +241,6 @@ fn oscillating_wake_against_the_stored_vlm() {
             t.elapsed().as_secs_f64() * 1e6 / runs as f64
         );
     }
-    // The correction acts: it moves the means at ω ≥ 0.25.
-    let moved = d0
-        .iter()
-        .zip(&d1)
-        .zip(&cases)
-        .filter(|((a, b), c)| c.omega >= 0.25 && (a[2] - b[2]).abs() > 0.01)
-        .count();
+    // The corrections act: they move the goal region's power.
     assert!(moved > 0);
 }

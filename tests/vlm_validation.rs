@@ -197,6 +197,7 @@ fn corrected(finite_chord: bool, finite_amplitude: bool, shed_wake: bool) -> Mod
         pitch_rate: false,
         finite_wing_lag: false,
         oscillating_wake: false,
+        streamwise_wake: false,
     })
 }
 

@@ -103,7 +103,7 @@ impl Core {
             let finite_wing = c.finite_wing_lag.then(|| wing.aspect_ratio());
             let trailing = c
                 .oscillating_wake
-                .then(|| [1.0, 2.0].map(|j| oscillating_wake::trailing_operator(j * omega.abs())));
+                .then(|| oscillating_wake::harmonic_operators(omega, c.streamwise_wake));
             shed_wake::lag_matrices(
                 ae,
                 [1.0, 2.0].map(|j| j * k0),
@@ -432,6 +432,7 @@ mod tests {
             pitch_rate: false,
             finite_wing_lag: false,
             oscillating_wake: false,
+            streamwise_wake: false,
         }
     }
 
@@ -483,6 +484,7 @@ mod tests {
         let fw = Corrections {
             finite_wing_lag: true,
             oscillating_wake: false,
+            streamwise_wake: false,
             ..only(false, true)
         };
         let wing = Wing::new(8.0).unwrap();
@@ -507,6 +509,7 @@ mod tests {
         let off = Corrections {
             finite_wing_lag: true,
             oscillating_wake: false,
+            streamwise_wake: false,
             ..only(true, false)
         };
         assert_eq!(

@@ -14,7 +14,8 @@
 //!   shed wake, in each section's C(k) (vanishes as A → ∞ or ω → 0).
 //! - [`oscillating_wake`]: Sclavounos' (1987) oscillating trailing wake in
 //!   place of Prandtl's quasi-steady induced angle at each harmonic
-//!   (vanishes as ω → 0).
+//!   (vanishes as ω → 0); [`streamwise_wake`]: its streamwise-vorticity
+//!   variant (Bird & Ramesh 2021).
 //!
 //! Signals are a mean plus harmonics, so each correction keeps every cycle
 //! mean in closed form: a complex factor on each harmonic of the Fourier
@@ -32,6 +33,7 @@ pub mod finite_wing_lag;
 pub mod oscillating_wake;
 pub mod pitch_rate;
 pub mod shed_wake;
+pub mod streamwise_wake;
 pub mod tethered;
 
 pub use complex::Complex;
@@ -60,6 +62,10 @@ pub struct Corrections {
     /// [`oscillating_wake`]) in place of Prandtl's quasi-steady one. Acts
     /// only with `shed_wake`.
     pub oscillating_wake: bool,
+    /// The oscillating wake's trailing (streamwise) vorticity alone, the
+    /// shed wake left to C(k) (Bird & Ramesh 2021; [`streamwise_wake`]).
+    /// Acts only with `oscillating_wake`.
+    pub streamwise_wake: bool,
 }
 
 impl Corrections {
@@ -75,6 +81,7 @@ impl Corrections {
         pitch_rate: false,
         finite_wing_lag: false,
         oscillating_wake: false,
+        streamwise_wake: false,
     };
 }
 
@@ -130,6 +137,7 @@ impl Model {
                 pitch_rate: false,
                 finite_wing_lag: false,
                 oscillating_wake: false,
+                streamwise_wake: false,
             },
             Model::Corrected(c) => *c,
         }

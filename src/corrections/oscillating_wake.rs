@@ -84,6 +84,7 @@ use std::f64::consts::PI;
 
 use super::complex::Complex;
 use super::shed_wake::LAGGED_MODES;
+use super::streamwise_wake::StreamwiseRule;
 
 /// A complex LAGGED_MODES × LAGGED_MODES matrix.
 pub type Matrix = [[Complex; LAGGED_MODES]; LAGGED_MODES];
@@ -212,14 +213,42 @@ impl<const N: usize> KernelRule<N> {
     }
 }
 
-/// The trailing operator N(ν) of eq. N at span-reduced frequency ν ≥ 0 [-].
-pub fn trailing_operator(nu: f64) -> Matrix {
-    trailing_operator_with::<OUTER, INNER, KERNEL_POINTS>(nu)
+/// The outer wake whose downwash eq. N projects.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OuterWake {
+    /// Sclavounos' (1987): the oscillating trailing vortices and the 3-D
+    /// shed sheet less its 2-D part (eq. K).
+    Sclavounos,
+    /// Bird & Ramesh's (2021) streamwise ULLT: the oscillating trailing
+    /// vortices alone, the shed wake left to C(k)
+    /// ([`streamwise_wake`](super::streamwise_wake) eq. S).
+    Streamwise,
+}
+
+/// The trailing operator N(ν) of eq. N at span-reduced frequency ν ≥ 0 [-]
+/// for the outer wake `wake`.
+pub fn trailing_operator(nu: f64, wake: OuterWake) -> Matrix {
+    trailing_operator_with::<OUTER, INNER, KERNEL_POINTS>(nu, wake)
+}
+
+/// N(jω) of harmonics j = 1 and 2 of the wingbeat at frequency ω [-]
+/// (ν = jω: time in s/v and y in semispans, as the wingbeat's), with the
+/// streamwise wake alone if `streamwise`.
+pub fn harmonic_operators(omega: f64, streamwise: bool) -> [Matrix; 2] {
+    let wake = if streamwise {
+        OuterWake::Streamwise
+    } else {
+        OuterWake::Sclavounos
+    };
+    [1.0, 2.0].map(|j| trailing_operator(j * omega.abs(), wake))
 }
 
 /// Eq. N with P outer midpoint points, Q inner Gauss–Legendre points on
 /// each side of θ and the kernel's rule of K points.
-fn trailing_operator_with<const P: usize, const Q: usize, const K: usize>(nu: f64) -> Matrix {
+fn trailing_operator_with<const P: usize, const Q: usize, const K: usize>(
+    nu: f64,
+    wake: OuterWake,
+) -> Matrix {
     let mut n_op = [[Complex::default(); LAGGED_MODES]; LAGGED_MODES];
     for (m, row) in n_op.iter_mut().enumerate() {
         row[m] = Complex::real((2 * m + 1) as f64);
@@ -228,7 +257,11 @@ fn trailing_operator_with<const P: usize, const Q: usize, const K: usize>(nu: f6
         return n_op;
     }
     let inner = gauss_legendre::<Q>();
-    let rule = KernelRule::<K>::new();
+    let (rule, streamwise) = (KernelRule::<K>::new(), StreamwiseRule::<K>::new());
+    let kernel = |x: f64| match wake {
+        OuterWake::Sclavounos => rule.eval(x),
+        OuterWake::Streamwise => streamwise.eval(x),
+    };
     let h = 0.5 * PI / P as f64;
     for i in 0..P {
         let theta = (i as f64 + 0.5) * h;
@@ -240,7 +273,7 @@ fn trailing_operator_with<const P: usize, const Q: usize, const K: usize>(nu: f6
                 let t = lo + len * u * u * u;
                 let jac = (3.0 * len * u * u).abs() * w;
                 let big_y = y - t.cos();
-                let reg = (rule.eval(nu * big_y.abs()) - Complex::real(1.0)).scale(jac / big_y);
+                let reg = (kernel(nu * big_y.abs()) - Complex::real(1.0)).scale(jac / big_y);
                 for (n, d) in dalpha.iter_mut().enumerate() {
                     let nf = (2 * n + 1) as f64;
                     *d = *d + reg.scale((nf * t).cos());
@@ -402,18 +435,21 @@ mod tests {
 
     #[test]
     fn trailing_operator_limits() {
-        // ν = 0: Prandtl's diag(n) exactly (the present model bit for bit).
-        let n = trailing_operator(0.0);
-        for (m, row) in n.iter().enumerate() {
-            for (j, x) in row.iter().enumerate() {
-                let want = if m == j { (2 * m + 1) as f64 } else { 0.0 };
-                assert_eq!(*x, Complex::real(want));
+        // ν = 0: Prandtl's diag(n) exactly (the present model bit for
+        // bit), with either outer wake.
+        for wake in [OuterWake::Sclavounos, OuterWake::Streamwise] {
+            let n = trailing_operator(0.0, wake);
+            for (m, row) in n.iter().enumerate() {
+                for (j, x) in row.iter().enumerate() {
+                    let want = if m == j { (2 * m + 1) as f64 } else { 0.0 };
+                    assert_eq!(*x, Complex::real(want));
+                }
             }
         }
         // ν → 0: ΔN = O(ν ln ν) (the kernel's k − 1): below 3ν·ln(1/ν)
         // at ν = 1e-4 in every entry, and not zero.
         let nu = 1e-4;
-        let n = trailing_operator(nu);
+        let n = trailing_operator(nu, OuterWake::Sclavounos);
         for (m, row) in n.iter().enumerate() {
             for (j, x) in row.iter().enumerate() {
                 let want = if m == j { (2 * m + 1) as f64 } else { 0.0 };
@@ -422,9 +458,15 @@ mod tests {
             }
         }
         assert!((n[0][0] - Complex::real(1.0)).abs() > 0.0);
+        // The streamwise wake alone changes N less than the whole wake at
+        // ν = 1 (its k_T stays nearer 1: the 3-D shed correction is
+        // left out), but does change it.
+        let d = |w| (trailing_operator(1.0, w)[0][0] - Complex::real(1.0)).abs();
+        let (full, stream) = (d(OuterWake::Sclavounos), d(OuterWake::Streamwise));
+        assert!(stream < full && stream > 0.01, "{stream} {full}");
         // ν → ∞: the strip limit, N → 0 (k → 0 at every |Y| but
         // |Y| ≲ 1/ν): |N_11| falls as ν grows.
-        let n11 = |nu: f64| trailing_operator(nu)[0][0].abs();
+        let n11 = |nu: f64| trailing_operator(nu, OuterWake::Sclavounos)[0][0].abs();
         let (a, b, c) = (n11(1.0), n11(10.0), n11(100.0));
         assert!(a > b && b > c && c < 0.1, "{a} {b} {c}");
     }
@@ -432,15 +474,18 @@ mod tests {
     #[test]
     fn trailing_operator_quadrature_is_converged() {
         // 32 outer × 16 inner points against 96 × 96: 1e-4 in every entry
-        // (entries of size 0.1 to 7; measured at most 5.1e-5, at ν = 4), at
-        // the harmonics' ν of the table (ω ≤ 2). A change of 1e-4 in N
-        // moves a load by about 1e-5 of itself.
-        for nu in [0.25, 1.0, 3.0, 4.0] {
-            let a = trailing_operator(nu);
-            let b = trailing_operator_with::<96, 96, KERNEL_POINTS>(nu);
-            for (ra, rb) in a.iter().zip(&b) {
-                for (x, y) in ra.iter().zip(rb) {
-                    assert!((*x - *y).abs() < 1e-4, "ν = {nu}: {x:?} vs {y:?}");
+        // (entries of size 0.1 to 7; measured at most 5.1e-5, at ν = 4,
+        // with eq. K), at the harmonics' ν of the table (ω ≤ 2), for both
+        // outer wakes. A change of 1e-4 in N moves a load by about 1e-5 of
+        // itself.
+        for wake in [OuterWake::Sclavounos, OuterWake::Streamwise] {
+            for nu in [0.25, 1.0, 3.0, 4.0] {
+                let a = trailing_operator(nu, wake);
+                let b = trailing_operator_with::<96, 96, KERNEL_POINTS>(nu, wake);
+                for (ra, rb) in a.iter().zip(&b) {
+                    for (x, y) in ra.iter().zip(rb) {
+                        assert!((*x - *y).abs() < 1e-4, "{wake:?} ν = {nu}: {x:?} vs {y:?}");
+                    }
                 }
             }
         }
@@ -496,6 +541,26 @@ mod tests {
         assert!(
             (p_on - p_qs).abs() < (p_strip - p_qs).abs(),
             "{p_on} {p_strip} {p_qs}"
+        );
+        // The streamwise variant: the same limit ω → 0 (at most 0.2ω of
+        // the power), and nothing without the oscillating wake.
+        let sw = Corrections {
+            streamwise_wake: true,
+            ..on
+        };
+        let omega = 1e-4;
+        let (a, b) = (
+            analyse_corrected(&wing, &beat(omega), sw),
+            analyse_corrected(&wing, &beat(omega), strip),
+        );
+        assert!((a.mean.power - b.mean.power).abs() < 0.2 * omega * b.mean.power.abs());
+        let alone = Corrections {
+            streamwise_wake: true,
+            ..strip
+        };
+        assert_eq!(
+            analyse_corrected(&wing, &beat(1.0), alone).mean,
+            analyse_corrected(&wing, &beat(1.0), strip).mean
         );
         // Without the shed wake it does nothing.
         let off = Corrections {

@@ -117,6 +117,7 @@ mod tests {
             pitch_rate,
             finite_wing_lag: false,
             oscillating_wake: false,
+            streamwise_wake: false,
         }
     }
 

@@ -315,6 +315,7 @@ mod tests {
                 pitch_rate: false,
                 finite_wing_lag: false,
                 oscillating_wake: false,
+                streamwise_wake: false,
             },
             Corrections {
                 finite_chord: false,
@@ -323,6 +324,7 @@ mod tests {
                 pitch_rate: false,
                 finite_wing_lag: false,
                 oscillating_wake: false,
+                streamwise_wake: false,
             },
             Corrections {
                 pitch_rate: true,
@@ -335,6 +337,7 @@ mod tests {
                 pitch_rate: true,
                 finite_wing_lag: false,
                 oscillating_wake: false,
+                streamwise_wake: false,
             },
         ] {
             let wing =

@@ -1,0 +1,219 @@
+//! The streamwise-vorticity variant of the oscillating wake: Bird & Ramesh's
+//! (2021, "Unsteady lifting-line theory and the influence of wake
+//! vorticity on aerodynamic loads", Theor. Comput. Fluid Dyn. 35:609–631)
+//! ULLT whose outer wake holds only the trailing (streamwise) vorticity.
+//!
+//! [`oscillating_wake`](super::oscillating_wake) (Sclavounos 1987) adds
+//! to each section's 2-D problem the 3-D wake's downwash minus its 2-D
+//! part: the oscillating trailing vortices AND the finite-width shed sheet
+//! less the infinite one that C(k) holds. Bird & Ramesh also propose an
+//! outer solution with the streamwise vorticity alone: the trailing
+//! vortices with the phase of their shedding time, and the shed wake left
+//! as C(k) has it (the infinite 2-D sheet, not corrected for the span).
+//! It is not the consistent matched expansion, and they compare both
+//! with Euler CFD on rectangular wings. In this module's notation (that of
+//! oscillating_wake's eq. K, time in s/v, y in semispans, e^{iνt}) its
+//! kernel is the trailing part alone,
+//!
+//! K_T(Y) = ∫₀^∞ e^{−iνξ}·Y/R³ dξ = sgn Y·k_T(ν|Y|)/|Y|,
+//! k_T(x) = ∫₀^∞ e^{−ixt}(1 + t²)^{−3/2} dt
+//!        = 1 + ix·∫₀^∞ e^{−ixt}(t/√(1 + t²) − 1) dt,
+//!
+//! and with the path turned to t = −iτ as for eq. K (t/√(1 + t²) is
+//! −iτ/√(1 − τ²) below the branch point τ = 1 and τ/√(τ² − 1) above it),
+//!
+//! k_T(x) = x·K1(x) − i·x·M(x),  M(x) = ∫₀¹ e^{−xτ}τ/√(1 − τ²) dτ
+//!        = ∫₀^{π/2} e^{−x sin φ} sin φ dφ                 (this module's eq. S)
+//!
+//! (the real part is the classical ∫₀^∞ cos(xt)(1 + t²)^{−3/2} dt =
+//! x·K1(x)). k_T(0) = 1 (Prandtl); as x → ∞, k_T ≈ −i/x → 0. This module
+//! derives eq. S itself; the tests check it against the direct integral on
+//! another path. It replaces eq. K in oscillating_wake's eq. N, nothing
+//! else; the 2-D shed wake stays in C(k), so nothing is counted twice (the
+//! 3-D correction of the shed wake is left out, not added).
+
+use std::f64::consts::PI;
+
+use super::complex::Complex;
+use super::oscillating_wake::gauss_legendre;
+
+/// Gauss–Legendre points of M(x) (a smooth integrand; 16 points agree
+/// with 400 to 1e-12 for x ≤ 12, tested).
+const M_POINTS: usize = 16;
+
+/// x·K1(x) for x > 0 [-], by Abramowitz & Stegun (1964) 9.8.7 (x ≤ 2,
+/// with I1 by 9.8.3; |ε| < 8e-9) and 9.8.8 (x ≥ 2, relative |ε| < 2.2e-7).
+// The coefficients are A&S's as printed.
+#[allow(clippy::approx_constant)]
+pub fn x_k1(x: f64) -> f64 {
+    if x <= 2.0 {
+        let t2 = (x / 3.75).powi(2);
+        // 9.8.3: x⁻¹·I1(x).
+        let i1 = x * [
+            0.5,
+            0.878_905_94,
+            0.514_988_69,
+            0.150_849_34,
+            0.026_587_33,
+            0.003_015_32,
+            0.000_324_11,
+        ]
+        .iter()
+        .rev()
+        .fold(0.0, |acc, &c| acc * t2 + c);
+        let h2 = (0.5 * x).powi(2);
+        // 9.8.7.
+        x * (0.5 * x).ln() * i1
+            + [
+                1.0,
+                0.154_431_44,
+                -0.672_785_79,
+                -0.181_568_97,
+                -0.019_194_02,
+                -0.001_104_04,
+                -0.000_046_86,
+            ]
+            .iter()
+            .rev()
+            .fold(0.0, |acc, &c| acc * h2 + c)
+    } else {
+        let t = 2.0 / x;
+        // 9.8.8: x^{1/2}·e^x·K1(x).
+        let p = [
+            1.253_314_14,
+            0.234_986_19,
+            -0.036_556_20,
+            0.015_042_68,
+            -0.007_803_53,
+            0.003_256_14,
+            -0.000_682_45,
+        ]
+        .iter()
+        .rev()
+        .fold(0.0, |acc, &c| acc * t + c);
+        x.sqrt() * (-x).exp() * p
+    }
+}
+
+/// The kernel k_T(x) of eq. S at x = ν|Y| ≥ 0 [-] (k_T(0) = 1).
+pub fn kernel(x: f64) -> Complex {
+    StreamwiseRule::<M_POINTS>::new().eval(x)
+}
+
+/// Eq. S with M on an N-point Gauss–Legendre rule in φ; each node is
+/// (weight, sin φ).
+pub(super) struct StreamwiseRule<const N: usize> {
+    m: [(f64, f64); N],
+}
+
+impl<const N: usize> StreamwiseRule<N> {
+    pub(super) fn new() -> Self {
+        StreamwiseRule {
+            m: gauss_legendre::<N>().map(|(u, w)| {
+                let s = (0.5 * PI * u).sin();
+                (0.5 * PI * w * s, s)
+            }),
+        }
+    }
+
+    /// k_T(x) of eq. S.
+    pub(super) fn eval(&self, x: f64) -> Complex {
+        if x <= 0.0 {
+            return Complex::real(1.0);
+        }
+        let m: f64 = self.m.iter().map(|&(w, s)| w * (-x * s).exp()).sum();
+        Complex::new(x_k1(x), -x * m)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// x·K1(x) = x∫₀^∞ e^{−x cosh u} cosh u du by the trapezoidal rule
+    /// (spectrally accurate for this even, doubly exponentially decaying
+    /// integrand; step 0.01 to where e^{−x cosh u} < 1e-30).
+    fn x_k1_integral(x: f64) -> f64 {
+        let h = 0.01;
+        let top = (140.0 / x).acosh();
+        let n = (top / h) as usize + 1;
+        let s: f64 = (1..=n)
+            .map(|i| {
+                let c = (i as f64 * h).cosh();
+                (-x * c).exp() * c
+            })
+            .sum();
+        x * h * (0.5 * (-x).exp() + s)
+    }
+
+    #[test]
+    fn x_k1_matches_the_integral() {
+        // A&S bound the errors by 8e-9 (x ≤ 2, absolute in x·K1) and
+        // 2.2e-7 (relative in x^{1/2}e^x K1, x ≥ 2); allowed 1e-8 and
+        // 3e-7 relative.
+        for x in [0.01, 0.1, 0.5, 1.0, 1.99, 2.01, 3.0, 6.0, 12.0] {
+            let (a, b) = (x_k1(x), x_k1_integral(x));
+            let tol = if x <= 2.0 { 1e-8 } else { 3e-7 * b };
+            assert!((a - b).abs() < tol, "x = {x}: {a} vs {b}");
+        }
+    }
+
+    /// e^z and √z (principal) for the direct path.
+    fn cexp(z: Complex) -> Complex {
+        let (s, c) = z.im.sin_cos();
+        Complex::new(c, s).scale(z.re.exp())
+    }
+    fn csqrt(z: Complex) -> Complex {
+        let r = z.abs();
+        Complex::new(
+            (0.5 * (r + z.re)).sqrt(),
+            (0.5 * (r - z.re)).sqrt().copysign(z.im),
+        )
+    }
+
+    #[test]
+    fn kernel_is_the_direct_trailing_integral() {
+        // Eq. S against ∫₀^∞ e^{−ixξ}(1 + ξ²)^{−3/2} dξ on the ray
+        // ξ = r·e^{−iπ/4} (analytic between it and the real axis, the
+        // branch points ±i off both), Simpson's rule: agreement to 1e-7
+        // (A&S's error in x·K1, 8e-9 to 2.2e-7·x·K1).
+        let dir = Complex::new(1.0, -1.0).scale(std::f64::consts::FRAC_1_SQRT_2);
+        for x in [0.01, 0.1, 0.5, 1.0, 2.0, 4.0, 8.0] {
+            let f = |r: f64| {
+                let xi = dir.scale(r);
+                let one = Complex::real(1.0);
+                let inv_r = one / csqrt(one + xi * xi);
+                cexp(Complex::new(0.0, -x) * xi) * inv_r * inv_r * inv_r * dir
+            };
+            let simpson = |a: f64, b: f64, n: usize| {
+                let h = (b - a) / n as f64;
+                let mut s = f(a) + f(b);
+                for i in 1..n {
+                    s = s + f(a + i as f64 * h).scale(if i % 2 == 1 { 4.0 } else { 2.0 });
+                }
+                s.scale(h / 3.0)
+            };
+            let d = simpson(0.0, 20.0, 4000) + simpson(20.0, (60.0 / x).max(40.0), 20000);
+            let k = kernel(x);
+            assert!((k - d).abs() < 1e-7, "x = {x}: {k:?} vs {d:?}");
+        }
+    }
+
+    #[test]
+    fn kernel_limits_and_quadrature() {
+        // x → 0: Prandtl, k_T → 1 (k_T − 1 ≈ −ix at first order).
+        assert_eq!(kernel(0.0), Complex::real(1.0));
+        let k = kernel(1e-6);
+        assert!((k - Complex::new(1.0, -1e-6)).abs() < 1e-10, "{k:?}");
+        // x → ∞: k_T ≈ −i/x (M ≈ 1/x², x·K1 exponentially small): within
+        // 1 % at x = 50.
+        let k = kernel(50.0);
+        assert!((k - Complex::new(0.0, -0.02)).abs() < 2e-4, "{k:?}");
+        // The 16-point rule of M against 400 points: 1e-12.
+        let fine = StreamwiseRule::<400>::new();
+        for x in [0.01, 0.3, 1.0, 3.0, 12.0] {
+            let d = (kernel(x) - fine.eval(x)).abs();
+            assert!(d < 1e-12, "x = {x}: {d}");
+        }
+    }
+}
