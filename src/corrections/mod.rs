@@ -73,7 +73,9 @@ impl Corrections {
     /// finite wing's lag and the oscillating wake, which take it further
     /// from the lattice ([`pitch_rate`]; [`finite_wing_lag`]: 27 of the 60
     /// goal-region cases within issue #12's goals, against 50;
-    /// [`oscillating_wake`]: 13, or 27 with the pitch rate).
+    /// [`oscillating_wake`]: 13, or 27 with the pitch rate; its
+    /// [`streamwise_wake`] variant 50, or 58 with the pitch rate, see
+    /// there).
     pub const ALL: Corrections = Corrections {
         finite_chord: true,
         finite_amplitude: true,

@@ -78,7 +78,16 @@
 //! and a logarithm at Y = 0, integrated by splitting at θ' = θ and
 //! Gauss–Legendre on u with θ' − θ ∝ u³). ν = 0 gives ΔN = 0 exactly, the
 //! present model bit for bit. Cost: per harmonic, OUTER·2·INNER kernel
-//! values, each one E1 and 2·KERNEL_POINTS exponentials.
+//! values, each one E1 and 2·KERNEL_POINTS exponentials (about 0.5 ms per
+//! frequency for both harmonics, against 1.3 µs for the lag matrices).
+//!
+//! Measured against the stored VLM values (tests/oscillating_wake_goals.rs,
+//! with [`Corrections::ALL`](super::Corrections::ALL)): 13 of the 60
+//! goal-region cases meet issue #12's goals, against 50 (worst |ΔL|,
+//! |ΔT*|, |ΔP| 3.7, 16.3, 11.3 % against 3.7, 11.6, 17.2 %); with the pitch
+//! rate too, 27 (3.7, 7.2, 6.9 %). The rigid wing's thrust misses go
+//! (ΔT* −8 … −11.6 % → +0.4 … +1.5 %) but the power of A = 6 and 8 rises to
+//! +5 … +9 %, nearly independent of ω. So the correction is off.
 
 use std::f64::consts::PI;
 

@@ -31,6 +31,15 @@
 //! another path. It replaces eq. K in oscillating_wake's eq. N, nothing
 //! else; the 2-D shed wake stays in C(k), so nothing is counted twice (the
 //! 3-D correction of the shed wake is left out, not added).
+//!
+//! Measured against the stored VLM values (tests/oscillating_wake_goals.rs,
+//! with [`Corrections::ALL`](super::Corrections::ALL) and
+//! `oscillating_wake`): 50 of the 60 goal-region cases meet issue #12's
+//! goals (8 of the 10 misses fixed, 8 passing cases lost; worst |ΔL|,
+//! |ΔT*|, |ΔP| 3.7, 11.7, 12.2 %); with the pitch rate too, 58 (all 10
+//! misses fixed, 2 lost by ΔP = +4.0 and +4.1 %; worst 3.7, 5.9, 4.05 %).
+//! The best of the variants tried, chosen after the fact, of a model that
+//! is not the consistent expansion: off, for the lead to decide.
 
 use std::f64::consts::PI;
 
