@@ -483,8 +483,6 @@ mod tests {
         // quasi-steady model, as in shed_wake_vanishes_as_omega_goes_to_zero).
         let fw = Corrections {
             finite_wing_lag: true,
-            oscillating_wake: false,
-            streamwise_wake: false,
             ..only(false, true)
         };
         let wing = Wing::new(8.0).unwrap();
@@ -508,8 +506,6 @@ mod tests {
         );
         let off = Corrections {
             finite_wing_lag: true,
-            oscillating_wake: false,
-            streamwise_wake: false,
             ..only(true, false)
         };
         assert_eq!(

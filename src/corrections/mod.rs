@@ -35,6 +35,7 @@ pub mod pitch_rate;
 pub mod shed_wake;
 pub mod streamwise_wake;
 pub mod tethered;
+mod wake_functions;
 
 pub use complex::Complex;
 pub use cycle::{analyse_corrected, Setup};

@@ -94,12 +94,10 @@ use std::f64::consts::PI;
 use super::complex::Complex;
 use super::shed_wake::LAGGED_MODES;
 use super::streamwise_wake::StreamwiseRule;
+use super::wake_functions::{e1, gauss_legendre};
 
 /// A complex LAGGED_MODES × LAGGED_MODES matrix.
 pub type Matrix = [[Complex; LAGGED_MODES]; LAGGED_MODES];
-
-/// Euler–Mascheroni constant γ [-].
-const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
 
 /// Gauss–Legendre points of the integrals Q and R of eq. K (each smooth
 /// after its substitution; 16 points agree with 400 to 2e-9 for
@@ -112,70 +110,6 @@ const KERNEL_POINTS: usize = 16;
 /// h⁴; 12 inner points are 2e-3 off), tested.
 const OUTER: usize = 32;
 const INNER: usize = 16;
-
-/// The exponential integral E1(x) = ∫ₓ^∞ e^{−t}/t dt for x > 0: the series
-/// A&S 5.1.11 for x ≤ 2, the continued fraction A&S 5.1.22 (modified
-/// Lentz) beyond; relative error near 1e-15.
-pub fn e1(x: f64) -> f64 {
-    if x <= 2.0 {
-        let mut sum = 0.0;
-        let mut term = 1.0;
-        for k in 1..60 {
-            term *= -x / k as f64;
-            let add = term / k as f64;
-            sum += add;
-            if add.abs() < 1e-17 * sum.abs().max(1e-300) {
-                break;
-            }
-        }
-        -EULER_GAMMA - x.ln() - sum
-    } else {
-        // E1 = e^{−x}/(x + 1 − 1²/(x + 3 − 2²/(x + 5 − …))).
-        let tiny = 1e-300;
-        let mut b = x + 1.0;
-        let mut c = 1.0 / tiny;
-        let mut d = 1.0 / b;
-        let mut h = d;
-        for i in 1..200 {
-            let a = -((i * i) as f64);
-            b += 2.0;
-            d = 1.0 / (a * d + b);
-            c = b + a / c;
-            let del = c * d;
-            h *= del;
-            if (del - 1.0).abs() < 1e-16 {
-                break;
-            }
-        }
-        h * (-x).exp()
-    }
-}
-
-/// Gauss–Legendre nodes and weights on (0, 1), by Newton's method on
-/// P_n (converged to rounding).
-pub fn gauss_legendre<const N: usize>() -> [(f64, f64); N] {
-    let mut out = [(0.0, 0.0); N];
-    let n = N as f64;
-    for (i, o) in out.iter_mut().enumerate() {
-        let mut x = (PI * (i as f64 + 0.75) / (n + 0.5)).cos();
-        let mut dp = 1.0;
-        for _ in 0..100 {
-            let (mut p0, mut p1) = (1.0, x);
-            for k in 2..=N {
-                let kf = k as f64;
-                (p0, p1) = (p1, ((2.0 * kf - 1.0) * x * p1 - (kf - 1.0) * p0) / kf);
-            }
-            dp = n * (x * p1 - p0) / (x * x - 1.0);
-            let dx = p1 / dp;
-            x -= dx;
-            if dx.abs() < 1e-16 {
-                break;
-            }
-        }
-        *o = (0.5 * (1.0 - x), 1.0 / ((1.0 - x * x) * dp * dp));
-    }
-    out
-}
 
 /// The kernel k(x) of eq. K at x = ν|Y| ≥ 0 [-] (k(0) = 1).
 pub fn kernel(x: f64) -> Complex {
@@ -306,22 +240,6 @@ fn trailing_operator_with<const P: usize, const Q: usize, const K: usize>(
 mod tests {
     use super::*;
 
-    #[test]
-    fn e1_matches_its_table() {
-        // A&S table 5.1 (E1(1) = 0.219383934, E1(0.5) = 0.559773595,
-        // x·e^x·E1(x) at x = 2, 5: 0.722265723, 0.852110880): their 9
-        // digits, allowed 2e-9 relative.
-        for (x, v) in [
-            (1.0, 0.219_383_934),
-            (0.5, 0.559_773_595),
-            (2.0, 0.722_657_234 / (2.0 * 2f64.exp())),
-            (5.0, 0.852_110_880 / (5.0 * 5f64.exp())),
-        ] {
-            assert!((e1(x) / v - 1.0).abs() < 2e-9, "E1({x}) = {}", e1(x));
-        }
-        // Continuity across the switch at x = 2 (both forms near 1e-15).
-        assert!((e1(2.0 - 1e-12) / e1(2.0 + 1e-12) - 1.0).abs() < 1e-10);
-    }
     /// e^z and √z (principal) for the tests' complex path.
     fn cexp(z: Complex) -> Complex {
         let (s, c) = z.im.sin_cos();
@@ -433,16 +351,6 @@ mod tests {
     }
 
     #[test]
-    fn gauss_legendre_is_exact_for_polynomials() {
-        // 8 points integrate u^15 exactly on (0, 1): 1/16 to rounding.
-        let s: f64 = gauss_legendre::<8>()
-            .iter()
-            .map(|(u, w)| w * u.powi(15))
-            .sum();
-        assert!((s - 1.0 / 16.0).abs() < 1e-15, "{s}");
-    }
-
-    #[test]
     fn trailing_operator_limits() {
         // ν = 0: Prandtl's diag(n) exactly (the present model bit for
         // bit), with either outer wake.
@@ -478,6 +386,29 @@ mod tests {
         let n11 = |nu: f64| trailing_operator(nu, OuterWake::Sclavounos)[0][0].abs();
         let (a, b, c) = (n11(1.0), n11(10.0), n11(100.0));
         assert!(a > b && b > c && c < 0.1, "{a} {b} {c}");
+    }
+
+    #[test]
+    fn low_frequency_lag_of_the_finite_wing() {
+        // Matched asymptotics at ω → 0 (module doc): in the lag matrix the
+        // logarithms of eq. K cancel those of 1/C(k), and with R(0) =
+        // π/2 − 1 so do the O(ω) real parts, so the elliptic mode's lag
+        // K_11/A_1 − 1 is out of phase at first order. Strip Theodorsen
+        // keeps an in-phase O(ω) loss, Re ≈ −(π/2)k·(share). At A = 8,
+        // ω = 1e-3 (measured |Re|/|Im| = 2.1e-3 with the oscillating wake,
+        // Re = −4.8e-7 ≈ −0.5ω²; 0.18 without it, Re = −1.7e-4): below
+        // 0.01 with it and above 0.1 without it.
+        use crate::corrections::shed_wake::{lag_matrices, root_reduced_frequency};
+        let (a, omega) = (8.0, 1e-3);
+        let k0 = root_reduced_frequency(omega, a);
+        let n = harmonic_operators(omega, false);
+        let [with, _] = lag_matrices(a, [k0, 2.0 * k0], None, Some(&n));
+        let [strip, _] = lag_matrices(a, [k0, 2.0 * k0], None, None);
+        let a1 = 2.0 / (a + 2.0);
+        let lag = |k: &Matrix| k[0][0].scale(1.0 / a1) - Complex::real(1.0);
+        let (w, s) = (lag(&with), lag(&strip));
+        assert!(w.re.abs() < 0.01 * w.im.abs(), "{w:?}");
+        assert!(s.re.abs() > 0.1 * s.im.abs(), "{s:?}");
     }
 
     #[test]

@@ -44,65 +44,11 @@
 use std::f64::consts::PI;
 
 use super::complex::Complex;
-use super::oscillating_wake::gauss_legendre;
+use super::wake_functions::{gauss_legendre, x_k1};
 
 /// Gauss–Legendre points of M(x) (a smooth integrand; 16 points agree
 /// with 400 to 1e-12 for x ≤ 12, tested).
 const M_POINTS: usize = 16;
-
-/// x·K1(x) for x > 0 [-], by Abramowitz & Stegun (1964) 9.8.7 (x ≤ 2,
-/// with I1 by 9.8.3; |ε| < 8e-9) and 9.8.8 (x ≥ 2, relative |ε| < 2.2e-7).
-// The coefficients are A&S's as printed.
-#[allow(clippy::approx_constant)]
-pub fn x_k1(x: f64) -> f64 {
-    if x <= 2.0 {
-        let t2 = (x / 3.75).powi(2);
-        // 9.8.3: x⁻¹·I1(x).
-        let i1 = x * [
-            0.5,
-            0.878_905_94,
-            0.514_988_69,
-            0.150_849_34,
-            0.026_587_33,
-            0.003_015_32,
-            0.000_324_11,
-        ]
-        .iter()
-        .rev()
-        .fold(0.0, |acc, &c| acc * t2 + c);
-        let h2 = (0.5 * x).powi(2);
-        // 9.8.7.
-        x * (0.5 * x).ln() * i1
-            + [
-                1.0,
-                0.154_431_44,
-                -0.672_785_79,
-                -0.181_568_97,
-                -0.019_194_02,
-                -0.001_104_04,
-                -0.000_046_86,
-            ]
-            .iter()
-            .rev()
-            .fold(0.0, |acc, &c| acc * h2 + c)
-    } else {
-        let t = 2.0 / x;
-        // 9.8.8: x^{1/2}·e^x·K1(x).
-        let p = [
-            1.253_314_14,
-            0.234_986_19,
-            -0.036_556_20,
-            0.015_042_68,
-            -0.007_803_53,
-            0.003_256_14,
-            -0.000_682_45,
-        ]
-        .iter()
-        .rev()
-        .fold(0.0, |acc, &c| acc * t + c);
-        x.sqrt() * (-x).exp() * p
-    }
-}
 
 /// The kernel k_T(x) of eq. S at x = ν|Y| ≥ 0 [-] (k_T(0) = 1).
 pub fn kernel(x: f64) -> Complex {
@@ -138,34 +84,6 @@ impl<const N: usize> StreamwiseRule<N> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// x·K1(x) = x∫₀^∞ e^{−x cosh u} cosh u du by the trapezoidal rule
-    /// (spectrally accurate for this even, doubly exponentially decaying
-    /// integrand; step 0.01 to where e^{−x cosh u} < 1e-30).
-    fn x_k1_integral(x: f64) -> f64 {
-        let h = 0.01;
-        let top = (140.0 / x).acosh();
-        let n = (top / h) as usize + 1;
-        let s: f64 = (1..=n)
-            .map(|i| {
-                let c = (i as f64 * h).cosh();
-                (-x * c).exp() * c
-            })
-            .sum();
-        x * h * (0.5 * (-x).exp() + s)
-    }
-
-    #[test]
-    fn x_k1_matches_the_integral() {
-        // A&S bound the errors by 8e-9 (x ≤ 2, absolute in x·K1) and
-        // 2.2e-7 (relative in x^{1/2}e^x K1, x ≥ 2); allowed 1e-8 and
-        // 3e-7 relative.
-        for x in [0.01, 0.1, 0.5, 1.0, 1.99, 2.01, 3.0, 6.0, 12.0] {
-            let (a, b) = (x_k1(x), x_k1_integral(x));
-            let tol = if x <= 2.0 { 1e-8 } else { 3e-7 * b };
-            assert!((a - b).abs() < tol, "x = {x}: {a} vs {b}");
-        }
-    }
 
     /// e^z and √z (principal) for the direct path.
     fn cexp(z: Complex) -> Complex {
