@@ -412,6 +412,30 @@ mod tests {
     }
 
     #[test]
+    fn strip_limit_of_the_lag_matrix() {
+        // A → ∞ at fixed k0: the section term (A·E/2)·G outweighs any
+        // trailing operator, so K with N(ν) tends to K with diag(n) (both
+        // to strip Theodorsen), their difference relative to K_11 falling
+        // as 1/A (measured 0.75/A in K_11 at A = 1e4 and 1e6): every
+        // entry within 2/A of K_11.
+        use crate::corrections::shed_wake::lag_matrices;
+        let n = harmonic_operators(1.0, false);
+        for a in [1e4, 1e6] {
+            let [with, _] = lag_matrices(a, [0.3, 0.6], None, Some(&n));
+            let [without, _] = lag_matrices(a, [0.3, 0.6], None, None);
+            let scale = without[0][0].abs();
+            for (rw, ro) in with.iter().zip(&without) {
+                for (x, y) in rw.iter().zip(ro) {
+                    assert!(
+                        (*x - *y).abs() < 10.0 / a * scale,
+                        "A = {a}: {x:?} vs {y:?}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
     fn trailing_operator_quadrature_is_converged() {
         // 32 outer × 16 inner points against 96 × 96: 1e-4 in every entry
         // (entries of size 0.1 to 7; measured at most 5.1e-5, at ν = 4,
