@@ -78,8 +78,11 @@
 //! and a logarithm at Y = 0, integrated by splitting at θ' = θ and
 //! Gauss–Legendre on u with θ' − θ ∝ u³). ν = 0 gives ΔN = 0 exactly, the
 //! present model bit for bit. Cost: per harmonic, OUTER·2·INNER kernel
-//! values, each one E1 and 2·KERNEL_POINTS exponentials (about 0.5 ms per
-//! frequency for both harmonics, against 1.3 µs for the lag matrices).
+//! values (both harmonics share them: the exponentials of 2x are squares
+//! of those of x), each two E1 and 2·KERNEL_POINTS + 1 exponentials:
+//! 3.4 million instructions per frequency (callgrind; about 0.3 ms here,
+//! 0.14 ms with the streamwise kernel), against 15 thousand for the lag
+//! matrices (1.3 µs).
 //!
 //! Measured against the stored VLM values (tests/oscillating_wake_goals.rs,
 //! with [`Corrections::ALL`](super::Corrections::ALL)): 13 of the 60
@@ -144,15 +147,29 @@ impl<const N: usize> KernelRule<N> {
 
     /// k(x) of eq. K.
     fn eval(&self, x: f64) -> Complex {
+        self.eval_pair(x).0
+    }
+
+    /// k(x) and k(2x) of eq. K, the exponentials of 2x as squares of
+    /// those of x (harmonics 1 and 2 share every node).
+    pub(super) fn eval_pair(&self, x: f64) -> (Complex, Complex) {
         if x <= 0.0 {
-            return Complex::real(1.0);
+            return (Complex::real(1.0), Complex::real(1.0));
         }
-        let sum = |nodes: &[(f64, f64); N]| -> f64 {
-            nodes.iter().map(|&(a, rate)| a * (-x * rate).exp()).sum()
+        let sums = |nodes: &[(f64, f64); N]| -> (f64, f64) {
+            nodes.iter().fold((0.0, 0.0), |(s1, s2), &(a, rate)| {
+                let e = (-x * rate).exp();
+                (s1 + a * e, s2 + a * e * e)
+            })
         };
-        let (ex, e1x) = ((-x).exp(), e1(x));
-        let r = 0.5 * (ex - x * e1x) + sum(&self.r);
-        Complex::new(ex - x * r, x * (sum(&self.q) - e1x))
+        let ((q1, q2), (r1, r2)) = (sums(&self.q), sums(&self.r));
+        let ex = (-x).exp();
+        let k = |x: f64, ex: f64, q: f64, r: f64| {
+            let e1x = e1(x);
+            let r = 0.5 * (ex - x * e1x) + r;
+            Complex::new(ex - x * r, x * (q - e1x))
+        };
+        (k(x, ex, q1, r1), k(2.0 * x, ex * ex, q2, r2))
     }
 }
 
@@ -171,7 +188,7 @@ pub enum OuterWake {
 /// The trailing operator N(ν) of eq. N at span-reduced frequency ν ≥ 0 [-]
 /// for the outer wake `wake`.
 pub fn trailing_operator(nu: f64, wake: OuterWake) -> Matrix {
-    trailing_operator_with::<OUTER, INNER, KERNEL_POINTS>(nu, wake)
+    operators_with::<OUTER, INNER, KERNEL_POINTS>(nu, wake)[0]
 }
 
 /// N(jω) of harmonics j = 1 and 2 of the wingbeat at frequency ω [-]
@@ -183,57 +200,66 @@ pub fn harmonic_operators(omega: f64, streamwise: bool) -> [Matrix; 2] {
     } else {
         OuterWake::Sclavounos
     };
-    [1.0, 2.0].map(|j| trailing_operator(j * omega.abs(), wake))
+    operators_with::<OUTER, INNER, KERNEL_POINTS>(omega.abs(), wake)
 }
 
-/// Eq. N with P outer midpoint points, Q inner Gauss–Legendre points on
-/// each side of θ and the kernel's rule of K points.
-fn trailing_operator_with<const P: usize, const Q: usize, const K: usize>(
-    nu: f64,
+/// Eq. N at ν = ω and 2ω [-] with P outer midpoint points, Q inner
+/// Gauss–Legendre points on each side of θ and the kernel's rule of K
+/// points (the two share the nodes, the modes' cosines and the kernel's
+/// exponentials).
+fn operators_with<const P: usize, const Q: usize, const K: usize>(
+    omega: f64,
     wake: OuterWake,
-) -> Matrix {
+) -> [Matrix; 2] {
     let mut n_op = [[Complex::default(); LAGGED_MODES]; LAGGED_MODES];
     for (m, row) in n_op.iter_mut().enumerate() {
         row[m] = Complex::real((2 * m + 1) as f64);
     }
-    if nu <= 0.0 {
-        return n_op;
+    let mut ops = [n_op; 2];
+    if omega <= 0.0 {
+        return ops;
     }
     let inner = gauss_legendre::<Q>();
     let (rule, streamwise) = (KernelRule::<K>::new(), StreamwiseRule::<K>::new());
-    let kernel = |x: f64| match wake {
-        OuterWake::Sclavounos => rule.eval(x),
-        OuterWake::Streamwise => streamwise.eval(x),
+    let kernels = |x: f64| match wake {
+        OuterWake::Sclavounos => rule.eval_pair(x),
+        OuterWake::Streamwise => streamwise.eval_pair(x),
     };
     let h = 0.5 * PI / P as f64;
     for i in 0..P {
         let theta = (i as f64 + 0.5) * h;
         let y = theta.cos();
         // Δα_n(θ)·(−π/n) = ∫₀^π cos nθ'·(K − 1/Y) dθ', split at θ' = θ.
-        let mut dalpha = [Complex::default(); LAGGED_MODES];
+        let mut dalpha = [[Complex::default(); LAGGED_MODES]; 2];
         for (lo, len) in [(theta, -theta), (theta, PI - theta)] {
             for &(u, w) in &inner {
                 let t = lo + len * u * u * u;
                 let jac = (3.0 * len * u * u).abs() * w;
                 let big_y = y - t.cos();
-                let reg = (kernel(nu * big_y.abs()) - Complex::real(1.0)).scale(jac / big_y);
-                for (n, d) in dalpha.iter_mut().enumerate() {
-                    let nf = (2 * n + 1) as f64;
-                    *d = *d + reg.scale((nf * t).cos());
+                let (k1, k2) = kernels(omega * big_y.abs());
+                let one = Complex::real(1.0);
+                let regs = [k1 - one, k2 - one].map(|r| r.scale(jac / big_y));
+                for n in 0..LAGGED_MODES {
+                    let c = ((2 * n + 1) as f64 * t).cos();
+                    for (d, reg) in dalpha.iter_mut().zip(&regs) {
+                        d[n] = d[n] + reg.scale(c);
+                    }
                 }
             }
         }
         // (2/π)·2·∫₀^{π/2} sin θ sin mθ·(−n/π)·(…) (symmetric about π/2).
         let s = theta.sin();
-        for (m, row) in n_op.iter_mut().enumerate() {
-            let sm = ((2 * m + 1) as f64 * theta).sin();
-            for (n, x) in row.iter_mut().enumerate() {
-                let nf = (2 * n + 1) as f64;
-                *x = *x + dalpha[n].scale(-4.0 / PI * h * s * sm * nf / PI);
+        for (op, da) in ops.iter_mut().zip(&dalpha) {
+            for (m, row) in op.iter_mut().enumerate() {
+                let sm = ((2 * m + 1) as f64 * theta).sin();
+                for (n, x) in row.iter_mut().enumerate() {
+                    let nf = (2 * n + 1) as f64;
+                    *x = *x + da[n].scale(-4.0 / PI * h * s * sm * nf / PI);
+                }
             }
         }
     }
-    n_op
+    ops
 }
 
 #[cfg(test)]
@@ -341,6 +367,22 @@ mod tests {
         let k = kernel(50.0);
         let want = Complex::new(0.0, -1.0 / 100.0);
         assert!((k - want).abs() < 0.01 * want.abs(), "{k:?}");
+        // The pair of harmonics (exponentials of 2x as squares): k(2x) as
+        // eq. K gives it, to rounding (1e-14), for both wakes.
+        let (rule, stream) = (
+            KernelRule::<KERNEL_POINTS>::new(),
+            StreamwiseRule::<KERNEL_POINTS>::new(),
+        );
+        for x in [1e-3, 0.3, 1.0, 3.0] {
+            assert!(
+                (rule.eval_pair(x).1 - rule.eval(2.0 * x)).abs() < 1e-14,
+                "{x}"
+            );
+            assert!(
+                (stream.eval_pair(x).1 - stream.eval(2.0 * x)).abs() < 1e-14,
+                "{x}"
+            );
+        }
         // The 16-point rule of Q and R against 400 points: 2e-9
         // (measured at most 8.3e-10, at x = 0.3; N needs about 1e-6).
         let fine = KernelRule::<400>::new();
@@ -439,16 +481,16 @@ mod tests {
     fn trailing_operator_quadrature_is_converged() {
         // 32 outer × 16 inner points against 96 × 96: 1e-4 in every entry
         // (entries of size 0.1 to 7; measured at most 5.1e-5, at ν = 4,
-        // with eq. K), at the harmonics' ν of the table (ω ≤ 2), for both
-        // outer wakes. A change of 1e-4 in N moves a load by about 1e-5 of
+        // with eq. K), both harmonics at ω = 0.25, 1 and 2 (ν = jω up to
+        // 4, the table's range), for both outer wakes. A change of 1e-4 in N moves a load by about 1e-5 of
         // itself.
         for wake in [OuterWake::Sclavounos, OuterWake::Streamwise] {
-            for nu in [0.25, 1.0, 3.0, 4.0] {
-                let a = trailing_operator(nu, wake);
-                let b = trailing_operator_with::<96, 96, KERNEL_POINTS>(nu, wake);
-                for (ra, rb) in a.iter().zip(&b) {
+            for nu in [0.25, 1.0, 2.0] {
+                let a = operators_with::<OUTER, INNER, KERNEL_POINTS>(nu, wake);
+                let b = operators_with::<96, 96, KERNEL_POINTS>(nu, wake);
+                for (ra, rb) in a.iter().flatten().zip(b.iter().flatten()) {
                     for (x, y) in ra.iter().zip(rb) {
-                        assert!((*x - *y).abs() < 1e-4, "{wake:?} ν = {nu}: {x:?} vs {y:?}");
+                        assert!((*x - *y).abs() < 1e-4, "{wake:?} ω = {nu}: {x:?} vs {y:?}");
                     }
                 }
             }

@@ -73,11 +73,23 @@ impl<const N: usize> StreamwiseRule<N> {
 
     /// k_T(x) of eq. S.
     pub(super) fn eval(&self, x: f64) -> Complex {
+        self.eval_pair(x).0
+    }
+
+    /// k_T(x) and k_T(2x) of eq. S, the exponentials of 2x as squares of
+    /// those of x.
+    pub(super) fn eval_pair(&self, x: f64) -> (Complex, Complex) {
         if x <= 0.0 {
-            return Complex::real(1.0);
+            return (Complex::real(1.0), Complex::real(1.0));
         }
-        let m: f64 = self.m.iter().map(|&(w, s)| w * (-x * s).exp()).sum();
-        Complex::new(x_k1(x), -x * m)
+        let (m1, m2) = self.m.iter().fold((0.0, 0.0), |(s1, s2), &(w, s)| {
+            let e = (-x * s).exp();
+            (s1 + w * e, s2 + w * e * e)
+        });
+        (
+            Complex::new(x_k1(x), -x * m1),
+            Complex::new(x_k1(2.0 * x), -2.0 * x * m2),
+        )
     }
 }
 
