@@ -28,7 +28,8 @@
 //! vorticity γ = ẑ × ∇μ is trailing, γ_x = −Γ'(η)e^{−iνξ}, and shed,
 //! γ_y = −iνΓ(η)e^{−iνξ} (opposite to the bound vortex when Γ grows).
 //! Writing Γ = ∫Γ'(η')H(η − η')dη', Biot–Savart gives the upwash at the
-//! line point (0, y) as w(y) = −(1/4π)∫Γ'(η)·K_3D(y − η)dη with, for
+//! line point (0, y) as w(y) = −(1/4π)∫Γ'(η')·K_3D(y − η')dη' (Γ [s·v],
+//! w [v], K [1/s], y, η' [s]; w > 0 up, Γ > 0 for lift) with, for
 //! Y = y − η' and R = (ξ² + Y²)^{1/2},
 //!
 //! K_3D(Y) = ∫₀^∞ e^{−iνξ}·[Y/R³ + iν·(1 + Y/R)/ξ] dξ.
@@ -58,7 +59,9 @@
 //! K_S(y) = ½·sgn y·[e^{−ν|y|}/|y| − iν·E1(ν|y|) + ν·P(ν|y|)],
 //! P(x) = ∫₁^∞ e^{−xt}(√(t² − 1) − t)/t dt + i∫₀¹ e^{−xt}(√(1 − t²) − 1)/t dt,
 //! is ½·K of eq. K term by term (P = −R + iQ; his ½ goes with his
-//! normalisation of the integro-differential equation); the version of
+//! normalisation of the integro-differential equation; his equation
+//! numbers could not be checked here, the paper not being at hand, so
+//! the equations are this module's: eq. K, eq. N); the version of
 //! HarmonicULLT.jl read here has the last three terms with the other sign
 //! (its convention was not traced). At low frequency the logarithms of
 //! eq. K cancel those of 1/C(k) in the lag matrix, and with

@@ -10,6 +10,9 @@
 //! outer solution with the streamwise vorticity alone: the trailing
 //! vortices with the phase of their shedding time, and the shed wake left
 //! as C(k) has it (the infinite 2-D sheet, not corrected for the span).
+//! (As the streamwise_filaments downwash model of Bird's public code,
+//! github.com/hjabird/LiftingLineTheory.jl src/HarmonicULLT.jl, has it:
+//! the same inner solution, only the outer kernel changed; no code taken.)
 //! It is not the consistent matched expansion, and they compare both
 //! with Euler CFD on rectangular wings. In this module's notation (that of
 //! oscillating_wake's eq. K, time in s/v, y in semispans, e^{iνt}) its
