@@ -149,7 +149,8 @@ fn oscillating_wake_against_the_stored_vlm() {
         .iter()
         .filter(|c| (GOAL_OMEGA.0..=GOAL_OMEGA.1).contains(&c.omega))
         .count();
-    println!("baseline (Corrections::ALL): {n0}/{goal_cases}, worst |ΔL| {:.2} %, |ΔT*| {:.2} %, |ΔP| {:.2} %", w0[0], w0[1], w0[2]);
+    let whole0 = d0.iter().filter(|d| meets(d)).count();
+    println!("baseline (Corrections::ALL): {n0}/{goal_cases} (whole table {whole0}/78), worst |ΔL| {:.2} %, |ΔT*| {:.2} %, |ΔP| {:.2} %", w0[0], w0[1], w0[2]);
     let ow = |streamwise_wake: bool, pitch_rate: bool| Corrections {
         oscillating_wake: true,
         streamwise_wake,
@@ -189,8 +190,9 @@ fn oscillating_wake_against_the_stored_vlm() {
     let mut moved = 0;
     for (name, c) in variants {
         let (n, w, d) = score(&cases, Model::Corrected(c));
+        let whole = d.iter().filter(|d| meets(d)).count();
         println!(
-            "\n{name}: {n}/{goal_cases}, worst |ΔL| {:.2} %, |ΔT*| {:.2} %, |ΔP| {:.2} %",
+            "\n{name}: {n}/{goal_cases} (whole table {whole}/78), worst |ΔL| {:.2} %, |ΔT*| {:.2} %, |ΔP| {:.2} %",
             w[0], w[1], w[2]
         );
         println!("  case (A, Φ, ω, κ): ΔL, ΔT*, ΔP baseline -> with the variant [%]");
