@@ -25,14 +25,16 @@
 //! With the shed wake the harmonic part of (a_1, a_3, …, a_{2M−1}),
 //! M = LAGGED_MODES, is K·(d_1, …) with the lag matrix K of
 //! `shed_wake::lag_matrix` (each section lagged at its own reduced
-//! frequency); higher modes, side force, moments and the largest section
-//! lift stay quasi-steady (on the corrected wing).
+//! frequency; with the oscillating wake, `oscillating_wake` eq. N in
+//! place of Prandtl's diag(n) in K); higher modes, side force, moments
+//! and the largest section lift stay quasi-steady (on the corrected wing).
 //! The glide thrust is −cos ϕ̄·D_i(ᾱ0, ᾱ1): the same wing at the mean
 //! angles and mean flap angle, not flapping.
 
 use std::f64::consts::PI;
 
 use super::finite_amplitude::{self, Weight, WeightForm};
+use super::oscillating_wake;
 use super::pitch_rate;
 use super::shed_wake::{self, LAGGED_MODES};
 use super::{Complex, Corrections};
@@ -99,7 +101,15 @@ impl Core {
         let k0 = shed_wake::root_reduced_frequency(omega, wing.aspect_ratio());
         let lag = c.shed_wake.then(|| {
             let finite_wing = c.finite_wing_lag.then(|| wing.aspect_ratio());
-            shed_wake::lag_matrices(ae, [1.0, 2.0].map(|j| j * k0), finite_wing)
+            let trailing = c
+                .oscillating_wake
+                .then(|| oscillating_wake::harmonic_operators(omega, c.streamwise_wake));
+            shed_wake::lag_matrices(
+                ae,
+                [1.0, 2.0].map(|j| j * k0),
+                finite_wing,
+                trailing.as_ref(),
+            )
         });
         let d = &wing.forms().induced_drag.0;
         let mut modes = [(0.0, 0.0, 0.0, [0.0; 4]); LAGGED_MODES];
@@ -421,6 +431,8 @@ mod tests {
             shed_wake,
             pitch_rate: false,
             finite_wing_lag: false,
+            oscillating_wake: false,
+            streamwise_wake: false,
         }
     }
 

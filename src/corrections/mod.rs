@@ -12,6 +12,10 @@
 //!   twist rate (vanishes as ω → 0).
 //! - [`finite_wing_lag`]: R.T. Jones' (1940) weaker lag of a finite wing's
 //!   shed wake, in each section's C(k) (vanishes as A → ∞ or ω → 0).
+//! - [`oscillating_wake`]: Sclavounos' (1987) oscillating trailing wake in
+//!   place of Prandtl's quasi-steady induced angle at each harmonic
+//!   (vanishes as ω → 0); [`streamwise_wake`]: its streamwise-vorticity
+//!   variant (Bird & Ramesh 2021).
 //!
 //! Signals are a mean plus harmonics, so each correction keeps every cycle
 //! mean in closed form: a complex factor on each harmonic of the Fourier
@@ -26,9 +30,12 @@ mod cycle;
 pub mod finite_amplitude;
 pub mod finite_chord;
 pub mod finite_wing_lag;
+pub mod oscillating_wake;
 pub mod pitch_rate;
 pub mod shed_wake;
+pub mod streamwise_wake;
 pub mod tethered;
+mod wake_functions;
 
 pub use complex::Complex;
 pub use cycle::{analyse_corrected, Setup};
@@ -52,19 +59,32 @@ pub struct Corrections {
     /// in DeLaurier's 1993 form; [`finite_wing_lag`]). Acts only with
     /// `shed_wake`.
     pub finite_wing_lag: bool,
+    /// The oscillating trailing wake of each harmonic (Sclavounos 1987;
+    /// [`oscillating_wake`]) in place of Prandtl's quasi-steady one. Acts
+    /// only with `shed_wake`.
+    pub oscillating_wake: bool,
+    /// The oscillating wake's trailing (streamwise) vorticity alone, the
+    /// shed wake left to C(k) (Bird & Ramesh 2021; [`streamwise_wake`]).
+    /// Acts only with `oscillating_wake`.
+    pub streamwise_wake: bool,
 }
 
 impl Corrections {
-    /// The corrected model's corrections: all but the pitch rate and the
-    /// finite wing's lag, which take it further from the lattice
-    /// ([`pitch_rate`]; [`finite_wing_lag`]: 27 of the 60 goal-region
-    /// cases within issue #12's goals, against 50).
+    /// The corrected model's corrections: all but the pitch rate, the
+    /// finite wing's lag and the oscillating wake, which take it further
+    /// from the lattice ([`pitch_rate`]; [`finite_wing_lag`]: 27 of the 60
+    /// goal-region cases within issue #12's goals, against 50;
+    /// [`oscillating_wake`]: 13, or 27 with the pitch rate; its
+    /// [`streamwise_wake`] variant 50, or 58 with the pitch rate, see
+    /// there).
     pub const ALL: Corrections = Corrections {
         finite_chord: true,
         finite_amplitude: true,
         shed_wake: true,
         pitch_rate: false,
         finite_wing_lag: false,
+        oscillating_wake: false,
+        streamwise_wake: false,
     };
 }
 
@@ -119,6 +139,8 @@ impl Model {
                 shed_wake: false,
                 pitch_rate: false,
                 finite_wing_lag: false,
+                oscillating_wake: false,
+                streamwise_wake: false,
             },
             Model::Corrected(c) => *c,
         }

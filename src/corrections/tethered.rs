@@ -317,6 +317,8 @@ mod tests {
                 shed_wake: true,
                 pitch_rate: false,
                 finite_wing_lag: false,
+                oscillating_wake: false,
+                streamwise_wake: false,
             },
             Corrections {
                 finite_chord: false,
@@ -324,6 +326,8 @@ mod tests {
                 shed_wake: false,
                 pitch_rate: false,
                 finite_wing_lag: false,
+                oscillating_wake: false,
+                streamwise_wake: false,
             },
             Corrections {
                 pitch_rate: true,
@@ -335,6 +339,8 @@ mod tests {
                 shed_wake: false,
                 pitch_rate: true,
                 finite_wing_lag: false,
+                oscillating_wake: false,
+                streamwise_wake: false,
             },
         ] {
             let wing =
