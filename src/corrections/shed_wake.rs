@@ -40,6 +40,7 @@ use std::f64::consts::PI;
 
 use super::complex::Complex;
 use super::finite_wing_lag;
+use super::oscillating_wake::Matrix;
 
 /// Modes n = 1, 3, …, 2·LAGGED_MODES − 1 carry the lag; higher modes stay
 /// quasi-steady. The change of mode n is ∝ (R_n − 1)·(its share of a load);
@@ -67,8 +68,6 @@ const SPAN_POINTS: usize = 16;
 pub fn lag_matrix(series_aspect: f64, k0: f64) -> [[Complex; LAGGED_MODES]; LAGGED_MODES] {
     lag_matrix_with(series_aspect, k0, None, SPAN_POINTS)
 }
-
-use super::oscillating_wake::Matrix;
 
 /// [`lag_matrix`] at each of the root reduced frequencies `k0s` (the same
 /// matrices, the modes' sines shared). With `finite_wing` = Some(A) each
