@@ -10,6 +10,8 @@
 //! the means.
 
 use flapline::corrections::{self, Corrections, Model};
+use flapline::kinematics::WingState;
+use flapline::vlm::{solve, Geometry, VlmConfig};
 use flapline::wingbeat::{Kinematics, Wingbeat};
 
 /// Mean root twist ᾱ_g0 of the table [rad] (tests/vlm_validation.rs).
@@ -245,4 +247,112 @@ fn oscillating_wake_against_the_stored_vlm() {
     }
     // The corrections act: they move the goal region's power.
     assert!(moved > 0);
+    // What the README says of them: Sclavounos' wake meets fewer goals
+    // than the baseline, the streamwise wake with the pitch rate more.
+    let count = |c: Corrections| score(&cases, Model::Corrected(c)).0;
+    assert!(count(ow(false, false)) < n0);
+    assert!(count(ow(true, true)) > n0);
+}
+
+/// The streamwise wake with the pitch rate was picked among the variants
+/// above by the same 60 cases it is measured on. A check on cases that took
+/// no part in the choice: the lattice of the table (tests/vlm_validation.rs:
+/// 8 × 32 panels, 40 steps a cycle, 2 to 4 cycles), at aspect ratios,
+/// frequencies, twist ratios, an amplitude and a root angle that the table
+/// does not have (A = 7 and 10; ω = 0.4, 0.75, 1.25; κ = 0.2 and 0.7;
+/// Φ = 0.28 rad, ᾱ_g0 = 0.08 rad).
+#[test]
+fn held_out_cases() {
+    let streamwise_pitch = Corrections {
+        oscillating_wake: true,
+        streamwise_wake: true,
+        pitch_rate: true,
+        ..Corrections::ALL
+    };
+    let (phi, alpha) = (0.28, 0.08);
+    let (mut base, mut variant, mut cases) = (0, 0, 0);
+    let mut worst = [[0.0_f64; 3]; 2];
+    for a in [7.0, 10.0] {
+        for omega in [0.4, 0.75, 1.25] {
+            for kappa in [0.2, 0.7] {
+                let kin = Wingbeat {
+                    omega,
+                    flap_amplitude: phi,
+                    twist_ratio: kappa,
+                    mean_root_twist: alpha,
+                    ..Default::default()
+                }
+                .kinematics();
+                let vlm = vlm_means(a, omega, &kin);
+                let mut line = format!("A = {a}, ω = {omega}, κ = {kappa}:");
+                for (k, c) in [Corrections::ALL, streamwise_pitch].into_iter().enumerate() {
+                    let model = Model::Corrected(c);
+                    let wing = corrections::wing(a, model).expect("valid aspect ratio");
+                    let r = corrections::analyse(&wing, &kin, model);
+                    let m = [r.mean.lift, r.mean.thrust - r.glide_thrust, r.mean.power];
+                    let d = differences(&m, &vlm);
+                    for (w, x) in worst[k].iter_mut().zip(d) {
+                        *w = w.max(x.abs());
+                    }
+                    let ok = meets(&d);
+                    *[&mut base, &mut variant][k] += ok as usize;
+                    line += &format!(
+                        "  {:+.1} {:+.1} {:+.1}{}",
+                        d[0],
+                        d[1],
+                        d[2],
+                        if ok { "" } else { " ✗" }
+                    );
+                }
+                println!("{line}");
+                cases += 1;
+            }
+        }
+    }
+    println!(
+        "held out: Corrections::ALL {base}/{cases}, worst {:.1} {:.1} {:.1} %; \
+         streamwise wake + pitch rate {variant}/{cases}, worst {:.1} {:.1} {:.1} %",
+        worst[0][0], worst[0][1], worst[0][2], worst[1][0], worst[1][1], worst[1][2]
+    );
+    // As measured (2026-12-16): 11 and 12 of the 12 within the goals, the
+    // worst |ΔT*| 8.0 % and 3.7 %: the variant holds on cases it was not
+    // chosen by.
+    assert_eq!(cases, 12);
+    assert!(variant >= base && variant == cases, "{variant} vs {base}");
+    assert!(worst[1][1] < worst[0][1]);
+}
+
+/// The lattice's lift, flapping thrust and power of `kin` (the table's
+/// discretisation; T_glide from a steady run at the mean angles).
+fn vlm_means(a: f64, omega: f64, kin: &Kinematics) -> Means {
+    let cycles = if omega <= 0.5 {
+        2
+    } else if omega <= 1.0 {
+        3
+    } else {
+        4
+    };
+    let cfg = VlmConfig {
+        aspect_ratio: a,
+        chordwise_panels: 8,
+        spanwise_panels: 32,
+        steps_per_cycle: 40,
+        cycles,
+        omega,
+        geometry: Geometry::SmallAmplitude,
+        ..Default::default()
+    };
+    let k = *kin;
+    let r = solve(&cfg, &move |t: f64| (k.state_at(t), 0.0)).expect("valid run");
+    let mean = WingState {
+        root_twist: kin.root_twist.mean,
+        twist_gradient: kin.twist_gradient.mean,
+        pitch: kin.pitch.mean,
+        flap_angle: kin.flap_angle.mean,
+        sweep: kin.sweep.mean,
+        ..Default::default()
+    };
+    let steady = VlmConfig { omega: 0.0, ..cfg };
+    let glide = solve(&steady, &move |_t: f64| (mean, 0.0)).expect("valid steady run");
+    [r.mean.lift, r.mean.thrust - glide.mean.thrust, r.mean.power]
 }
