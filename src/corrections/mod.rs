@@ -33,6 +33,7 @@ pub mod finite_wing_lag;
 pub mod oscillating_wake;
 pub mod pitch_rate;
 pub mod shed_wake;
+pub mod streamwise_table;
 pub mod streamwise_wake;
 pub mod tethered;
 mod wake_functions;

@@ -198,19 +198,18 @@ pub fn trailing_operator(nu: f64, wake: OuterWake) -> Matrix {
 /// (ν = jω: time in s/v and y in semispans, as the wingbeat's), with the
 /// streamwise wake alone if `streamwise`.
 pub fn harmonic_operators(omega: f64, streamwise: bool) -> [Matrix; 2] {
-    let wake = if streamwise {
-        OuterWake::Streamwise
-    } else {
-        OuterWake::Sclavounos
-    };
-    operators_with::<OUTER, INNER, KERNEL_POINTS>(omega.abs(), wake)
+    if streamwise {
+        // Tabulated once (`streamwise_table`): N depends on ν alone.
+        return [1.0, 2.0].map(|j| super::streamwise_table::operator(j * omega));
+    }
+    operators_with::<OUTER, INNER, KERNEL_POINTS>(omega.abs(), OuterWake::Sclavounos)
 }
 
 /// Eq. N at ν = ω and 2ω [-] with P outer midpoint points, Q inner
 /// Gauss–Legendre points on each side of θ and the kernel's rule of K
 /// points (the two share the nodes, the modes' cosines and the kernel's
 /// exponentials).
-fn operators_with<const P: usize, const Q: usize, const K: usize>(
+pub(super) fn operators_with<const P: usize, const Q: usize, const K: usize>(
     omega: f64,
     wake: OuterWake,
 ) -> [Matrix; 2] {
