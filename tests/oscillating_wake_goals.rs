@@ -4,10 +4,12 @@
 //! recomputed for each case, seconds).
 //!
 //! The counts are printed (`cargo test --release --test
-//! oscillating_wake_goals -- --nocapture`); the test asserts that the
-//! recomputed baseline ([`Corrections::ALL`]) is the stored one, so that the
-//! comparison is with the table's model, and that the correction changes
-//! the means.
+//! oscillating_wake_goals -- --nocapture`), each variant against the strip
+//! lag ([`Corrections::STRIP_LAG`], the corrected model until 2026-12-16);
+//! the test asserts that the recomputed model ([`Corrections::ALL`]) is the
+//! stored one, so that the comparison is with the table's model, that the
+//! corrections change the means and the order of the variants the README
+//! gives. A second test checks the chosen variant on held-out lattice cases.
 
 use flapline::corrections::{self, Corrections, Model};
 use flapline::kinematics::WingState;
@@ -134,10 +136,10 @@ fn score(cases: &[Case], model: Model) -> (usize, [f64; 3], Vec<[f64; 3]>) {
 fn oscillating_wake_against_the_stored_vlm() {
     let cases = cases();
     assert_eq!(cases.len(), 78);
-    let base = Model::Corrected(Corrections::ALL);
-    let (n0, w0, d0) = score(&cases, base);
-    // The recomputed baseline is the stored one (the CSV's 6 digits).
-    for (c, d) in cases.iter().zip(&d0) {
+    // The stored corrected columns are the model's (Corrections::ALL), to
+    // the CSV's 6 digits.
+    let (n_all, _, d_all) = score(&cases, Model::Corrected(Corrections::ALL));
+    for (c, d) in cases.iter().zip(&d_all) {
         for (x, y) in d.iter().zip(c.stored) {
             assert!(
                 (x - y).abs() < 1e-4,
@@ -147,17 +149,21 @@ fn oscillating_wake_against_the_stored_vlm() {
             );
         }
     }
+    // The variants are measured against the strip lag, the corrected
+    // model until 2026-12-16.
+    let base = Model::Corrected(Corrections::STRIP_LAG);
+    let (n0, w0, d0) = score(&cases, base);
     let goal_cases = cases
         .iter()
         .filter(|c| (GOAL_OMEGA.0..=GOAL_OMEGA.1).contains(&c.omega))
         .count();
     let whole0 = d0.iter().filter(|d| meets(d)).count();
-    println!("baseline (Corrections::ALL): {n0}/{goal_cases} (whole table {whole0}/78), worst |ΔL| {:.2} %, |ΔT*| {:.2} %, |ΔP| {:.2} %", w0[0], w0[1], w0[2]);
+    println!("baseline (Corrections::STRIP_LAG): {n0}/{goal_cases} (whole table {whole0}/78), worst |ΔL| {:.2} %, |ΔT*| {:.2} %, |ΔP| {:.2} %", w0[0], w0[1], w0[2]);
     let ow = |streamwise_wake: bool, pitch_rate: bool| Corrections {
         oscillating_wake: true,
         streamwise_wake,
         pitch_rate,
-        ..Corrections::ALL
+        ..Corrections::STRIP_LAG
     };
     // The variants (reported, not tuned: each kernel is its source's).
     let variants = [
@@ -178,14 +184,14 @@ fn oscillating_wake_against_the_stored_vlm() {
             "pitch_rate alone",
             Corrections {
                 pitch_rate: true,
-                ..Corrections::ALL
+                ..Corrections::STRIP_LAG
             },
         ),
         (
             "quasi-steady corrected (no shed_wake)",
             Corrections {
                 shed_wake: false,
-                ..Corrections::ALL
+                ..Corrections::STRIP_LAG
             },
         ),
     ];
@@ -230,9 +236,15 @@ fn oscillating_wake_against_the_stored_vlm() {
     // is shared).
     let wing = corrections::wing(8.0, base).expect("A = 8");
     for (name, c) in [
-        ("ALL", Corrections::ALL),
-        ("ALL + oscillating_wake", ow(false, false)),
-        ("ALL + oscillating_wake, streamwise_wake", ow(true, false)),
+        ("STRIP_LAG", Corrections::STRIP_LAG),
+        (
+            "STRIP_LAG + oscillating_wake (Sclavounos)",
+            ow(false, false),
+        ),
+        (
+            "ALL (the streamwise wake, tabulated, and the pitch rate)",
+            Corrections::ALL,
+        ),
     ] {
         let t = std::time::Instant::now();
         let runs = 200;
@@ -248,14 +260,17 @@ fn oscillating_wake_against_the_stored_vlm() {
     // The corrections act: they move the goal region's power.
     assert!(moved > 0);
     // What the README says of them: Sclavounos' wake meets fewer goals
-    // than the baseline, the streamwise wake with the pitch rate more.
+    // than the strip lag, the streamwise wake with the pitch rate (the
+    // model's corrections) more.
     let count = |c: Corrections| score(&cases, Model::Corrected(c)).0;
     assert!(count(ow(false, false)) < n0);
-    assert!(count(ow(true, true)) > n0);
+    assert_eq!(ow(true, true), Corrections::ALL);
+    assert!(n_all > n0);
 }
 
-/// The streamwise wake with the pitch rate was picked among the variants
-/// above by the same 60 cases it is measured on. A check on cases that took
+/// The streamwise wake with the pitch rate (now in `Corrections::ALL`) was
+/// picked among the variants above by the same 60 cases it is measured
+/// on. A check on cases that took
 /// no part in the choice: the lattice of the table (tests/vlm_validation.rs:
 /// 8 × 32 panels, 40 steps a cycle, 2 to 4 cycles), at aspect ratios,
 /// frequencies, twist ratios, an amplitude and a root angle that the table
@@ -263,12 +278,7 @@ fn oscillating_wake_against_the_stored_vlm() {
 /// Φ = 0.28 rad, ᾱ_g0 = 0.08 rad).
 #[test]
 fn held_out_cases() {
-    let streamwise_pitch = Corrections {
-        oscillating_wake: true,
-        streamwise_wake: true,
-        pitch_rate: true,
-        ..Corrections::ALL
-    };
+    let streamwise_pitch = Corrections::ALL;
     let (phi, alpha) = (0.28, 0.08);
     let (mut base, mut variant, mut cases) = (0, 0, 0);
     let mut worst = [[0.0_f64; 3]; 2];
@@ -285,7 +295,10 @@ fn held_out_cases() {
                 .kinematics();
                 let vlm = vlm_means(a, omega, &kin);
                 let mut line = format!("A = {a}, ω = {omega}, κ = {kappa}:");
-                for (k, c) in [Corrections::ALL, streamwise_pitch].into_iter().enumerate() {
+                for (k, c) in [Corrections::STRIP_LAG, streamwise_pitch]
+                    .into_iter()
+                    .enumerate()
+                {
                     let model = Model::Corrected(c);
                     let wing = corrections::wing(a, model).expect("valid aspect ratio");
                     let r = corrections::analyse(&wing, &kin, model);
@@ -310,8 +323,8 @@ fn held_out_cases() {
         }
     }
     println!(
-        "held out: Corrections::ALL {base}/{cases}, worst {:.1} {:.1} {:.1} %; \
-         streamwise wake + pitch rate {variant}/{cases}, worst {:.1} {:.1} {:.1} %",
+        "held out: the strip lag {base}/{cases}, worst {:.1} {:.1} {:.1} %; \
+         Corrections::ALL (streamwise wake, pitch rate) {variant}/{cases}, worst {:.1} {:.1} {:.1} %",
         worst[0][0], worst[0][1], worst[0][2], worst[1][0], worst[1][1], worst[1][2]
     );
     // As measured (2026-12-16): 11 and 12 of the 12 within the goals, the

@@ -530,7 +530,14 @@ it names the loads beyond.\n",
         ("finite chord only", corrected(true, false, false)),
         ("finite amplitude only", corrected(false, true, false)),
         ("shed wake only", corrected(false, false, true)),
-        ("corrected (all three)", Model::Corrected(Corrections::ALL)),
+        (
+            "strip lag (the three, the corrected model until 2026-12-16)",
+            Model::Corrected(Corrections::STRIP_LAG),
+        ),
+        (
+            "corrected (the three, the streamwise wake and the pitch rate)",
+            Model::Corrected(Corrections::ALL),
+        ),
     ] {
         let m = goal_maxima(rows, model);
         let _ = writeln!(
@@ -814,29 +821,16 @@ fn check_corrected(rows: &[Row]) {
             );
         }
         if r.in_goal_region() {
-            if r.kappa <= 0.5 {
-                // 8. κ ≤ 0.5: within the goals up to ω = 0.5 (measured |ΔT*|
-                // ≤ 6.8 %, |ΔP| ≤ 3.2 %); beyond, |ΔP| ≤ 5 % and |ΔT*| ≤ 12 %
-                // (measured 4.4 % and 11.6 %, both at A = 6, ω = 1.5, κ = 0:
-                // the lag over-corrects the rigid wing as ω grows).
-                let (p, t) = if r.omega <= 0.5 {
-                    (GOAL[2], GOAL[1])
-                } else {
-                    (5.0, 12.0)
-                };
-                assert!(r.dc[2].abs() <= p, "{case}: ΔP {}", r.dc[2]);
-                assert!(r.dc[1].abs() <= t, "{case}: ΔT* {}", r.dc[1]);
-            } else {
-                // 9. κ = 0.9: thrust within the goal (measured at most 7.1 %);
-                // power within it for A ≥ 8 (measured 3.7 %), not at A = 6
-                // (down to −17.2 % at Φ = 0.35, ω = 1.5, where the unsteady
-                // pitch-rate and twisting-power terms the model lacks grow
-                // with the chord).
-                assert!(r.dc[1].abs() <= GOAL[1], "{case}: ΔT* {}", r.dc[1]);
-                if r.a >= 8.0 {
-                    assert!(r.dc[2].abs() <= GOAL[2], "{case}: ΔP {}", r.dc[2]);
-                }
-            }
+            // 8. Within the goals everywhere in the goal region but at
+            // A = 6, ω = 0.25, κ = 0 (measured ΔP +4.0 and +4.1 % at Φ = 0.2
+            // and 0.35): the corrected wing's steady excess of power at
+            // A = 6, +5.6 % at ω = 0.1 where every lag is small, that the
+            // lag takes down only as ω grows. Allowed 4.5 % there.
+            let corner = r.a == 6.0 && r.omega == 0.25 && r.kappa == 0.0;
+            let p = if corner { 4.5 } else { GOAL[2] };
+            assert!(r.dc[2].abs() <= p, "{case}: ΔP {}", r.dc[2]);
+            assert!(r.dc[1].abs() <= GOAL[1], "{case}: ΔT* {}", r.dc[1]);
+            assert_eq!(r.beyond_goal().is_empty(), !corner, "{case}");
         }
     }
 }

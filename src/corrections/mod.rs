@@ -71,21 +71,33 @@ pub struct Corrections {
 }
 
 impl Corrections {
-    /// The corrected model's corrections: all but the pitch rate, the
-    /// finite wing's lag and the oscillating wake, which take it further
-    /// from the lattice ([`pitch_rate`]; [`finite_wing_lag`]: 27 of the 60
-    /// goal-region cases within issue #12's goals, against 50;
-    /// [`oscillating_wake`]: 13, or 27 with the pitch rate; its
-    /// [`streamwise_wake`] variant 50, or 58 with the pitch rate, see
-    /// there).
+    /// The corrected model's corrections: the finite chord, the finite
+    /// amplitude, the shed wake's lag with the streamwise oscillating wake
+    /// in place of Prandtl's (Bird & Ramesh 2021) and the pitch rate. 58 of
+    /// the 60 goal-region cases meet issue #12's goals with them (50 with
+    /// the strip lag alone, [`Corrections::STRIP_LAG`]), and 12 of 12 held
+    /// out; a post-hoc choice among the published variants, see
+    /// [`oscillating_wake`]. Off: the finite wing's lag
+    /// ([`finite_wing_lag`]: 27 of 60) and Sclavounos' whole oscillating
+    /// wake (13 of 60).
     pub const ALL: Corrections = Corrections {
         finite_chord: true,
         finite_amplitude: true,
         shed_wake: true,
-        pitch_rate: false,
+        pitch_rate: true,
         finite_wing_lag: false,
+        oscillating_wake: true,
+        streamwise_wake: true,
+    };
+
+    /// The corrected model until 2026-12-16 (kept for comparison): the
+    /// finite chord, the finite amplitude and the shed wake's strip lag
+    /// with Prandtl's quasi-steady trailing wake, no pitch rate.
+    pub const STRIP_LAG: Corrections = Corrections {
+        pitch_rate: false,
         oscillating_wake: false,
         streamwise_wake: false,
+        ..Corrections::ALL
     };
 }
 

@@ -513,14 +513,14 @@ mod tests {
             }
             .kinematics()
         };
+        let strip = Corrections::STRIP_LAG;
         let on = Corrections {
             oscillating_wake: true,
-            ..Corrections::ALL
+            ..strip
         };
-        let strip = Corrections::ALL;
         let qs = Corrections {
             shed_wake: false,
-            ..Corrections::ALL
+            ..strip
         };
         let wing = Wing::new(8.0).unwrap();
         // ω → 0: the correction's change of the power is first order in ω
