@@ -9,13 +9,18 @@
 //! - [`shed_wake`]: Theodorsen's (1935) lag of the circulation's harmonic
 //!   part inside the lifting line (vanishes as ω → 0).
 //! - [`pitch_rate`]: Theodorsen's (1935) three-quarter-chord angle of the
-//!   twist rate (vanishes as ω → 0).
+//!   twist rate and the non-circulatory power (vanishes as ω → 0).
 //! - [`finite_wing_lag`]: R.T. Jones' (1940) weaker lag of a finite wing's
 //!   shed wake, in each section's C(k) (vanishes as A → ∞ or ω → 0).
 //! - [`oscillating_wake`]: Sclavounos' (1987) oscillating trailing wake in
 //!   place of Prandtl's quasi-steady induced angle at each harmonic
 //!   (vanishes as ω → 0); [`streamwise_wake`]: its streamwise-vorticity
-//!   variant (Bird & Ramesh 2021).
+//!   variant (Bird & Ramesh 2021), with its operator from
+//!   [`streamwise_table`].
+//!
+//! [`Corrections::ALL`] (the JS "corrected") has the finite chord, the
+//! finite amplitude, the shed wake with the streamwise oscillating wake,
+//! and the pitch rate.
 //!
 //! Signals are a mean plus harmonics, so each correction keeps every cycle
 //! mean in closed form: a complex factor on each harmonic of the Fourier

@@ -88,12 +88,15 @@
 //! matrices (1.3 µs).
 //!
 //! Measured against the stored VLM values (tests/oscillating_wake_goals.rs,
-//! with [`Corrections::ALL`](super::Corrections::ALL)): 13 of the 60
-//! goal-region cases meet issue #12's goals, against 50 (worst |ΔL|,
+//! on the strip lag, [`Corrections::STRIP_LAG`](super::Corrections::STRIP_LAG)):
+//! 13 of the 60 goal-region cases meet issue #12's goals, against 50 (worst |ΔL|,
 //! |ΔT*|, |ΔP| 3.7, 16.3, 11.3 % against 3.7, 11.6, 17.2 %); with the pitch
 //! rate too, 27 (3.7, 7.2, 6.9 %). The rigid wing's thrust misses go
 //! (ΔT* −8 … −11.6 % → +0.4 … +1.5 %) but the power of A = 6 and 8 rises to
-//! +5 … +9 %, nearly independent of ω. So the correction is off.
+//! +5 … +9 %, nearly independent of ω. So Sclavounos' wake is off; its
+//! streamwise variant ([`streamwise_wake`](super::streamwise_wake),
+//! tabulated in [`streamwise_table`](super::streamwise_table)) is in
+//! `Corrections::ALL` with the pitch rate.
 
 use std::f64::consts::PI;
 

@@ -27,13 +27,14 @@
 //! the circulation's alone).
 //!
 //! Measured against the stored VLM table (`tests/validation/`, goal region
-//! A = 6–12, ω = 0.25–1.5, κ = 0–0.9, Φ = 0.2, 0.35: 60 cases) this
-//! correction does not help: with it 37 of 60 cases meet the goals instead
-//! of 50 (worst |ΔT*| 18.3 % instead of 11.6 %, worst |ΔP| 16.2 % instead
-//! of 17.2 %): at κ = 0.9 the three-quarter-chord angle's lag takes
-//! 10–60 % of the power off and the non-circulatory power puts back less,
-//! while the VLM's power is above the model's. So it is not in
-//! `Corrections::ALL`.
+//! A = 6–12, ω = 0.25–1.5, κ = 0–0.9, Φ = 0.2, 0.35: 60 cases): with the
+//! strip lag alone ([`Corrections::STRIP_LAG`](super::Corrections::STRIP_LAG))
+//! it does not help, 37 of 60 cases meeting the goals instead of 50 (at
+//! κ = 0.9 the three-quarter-chord angle's lag takes 10–60 % of the power
+//! off and the non-circulatory power puts back less); with the streamwise
+//! oscillating wake, which weakens the lag, it does: 58 of 60 instead of
+//! 50 without it (`streamwise_wake`). So it is in `Corrections::ALL` with
+//! that wake.
 //!
 //! Limits: Δα ∝ ω·(twist amplitude)/A, so it vanishes as ω → 0 (a steady
 //! twist), for a wing that does not twist, and as A → ∞ at a fixed

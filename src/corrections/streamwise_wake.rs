@@ -36,13 +36,15 @@
 //! 3-D correction of the shed wake is left out, not added).
 //!
 //! Measured against the stored VLM values (tests/oscillating_wake_goals.rs,
-//! with [`Corrections::ALL`](super::Corrections::ALL) and
-//! `oscillating_wake`): 50 of the 60 goal-region cases meet issue #12's
-//! goals (8 of the 10 misses fixed, 8 passing cases lost; worst |ΔL|,
-//! |ΔT*|, |ΔP| 3.7, 11.7, 12.2 %); with the pitch rate too, 58 (all 10
-//! misses fixed, 2 lost by ΔP = +4.0 and +4.1 %; worst 3.7, 5.9, 4.05 %).
-//! The best of the variants tried, chosen after the fact, of a model that
-//! is not the consistent expansion: off, for the lead to decide.
+//! on the strip lag, [`Corrections::STRIP_LAG`](super::Corrections::STRIP_LAG),
+//! with `oscillating_wake`): 50 of the 60 goal-region cases meet issue
+//! #12's goals (8 of the strip lag's 10 misses fixed, 8 passing cases lost;
+//! worst |ΔL|, |ΔT*|, |ΔP| 3.7, 11.7, 12.2 %); with the pitch rate too, 58
+//! (all 10 misses fixed, 2 lost by ΔP = +4.0 and +4.1 %; worst 3.7, 5.9,
+//! 4.05 %), and 12 of 12 lattice cases held out of that choice. The best of
+//! the variants tried, chosen after the fact, of a model that is not the
+//! consistent expansion: in `Corrections::ALL` with the pitch rate since
+//! 2026-12-16, its operator from `streamwise_table`.
 
 use std::f64::consts::PI;
 

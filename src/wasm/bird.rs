@@ -156,7 +156,7 @@ export interface AirInput {
 /** Tethered: body held fixed. Free: body heaves and pitches. */
 export type FlightMode = "tethered" | "free";
 
-/** The aerodynamic model: "paper" is Iosilevskii's (2014) closed form exactly (the default); "corrected" adds Jones' finite-chord lift slope, the flap angle's tilt of lift and induced drag, and Theodorsen's shed-wake lag (README, "The corrected model"). */
+/** The aerodynamic model: "paper" is Iosilevskii's (2014) closed form exactly (the default); "corrected" adds Jones' finite-chord lift slope, the flap angle's tilt of lift and induced drag, Theodorsen's shed-wake lag with the streamwise oscillating wake (Bird & Ramesh 2021) and Theodorsen's pitch-rate terms (README, "The corrected model"). */
 export type AeroModel = "paper" | "corrected";
 
 /** A bird with every omitted field filled by its default; the wingbeat (whose frequency sets the muscle power) and the air (for the predicted frequency) are optional. */
