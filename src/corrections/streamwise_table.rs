@@ -4,17 +4,20 @@
 //!
 //! N(ν) depends on the span-reduced frequency ν alone: the trailing wake's
 //! kernel and the modes live on the span, and neither the aspect ratio nor
-//! the chord enters. So it is tabulated once. With s = ln ν on
-//! [ln NU_MIN, ln NU_MAX] mapped to x ∈ [−1, 1], the change
-//! ΔN(ν) = N(ν) − diag(n) is the Chebyshev series Σ′ c_j T_j(x) of
-//! TERMS terms (c_0 halved), its coefficients from the values at the
-//! TERMS Chebyshev points of the fine rule (`oscillating_wake`'s
-//! quadrature with 96 × 48 points and a 24-point kernel rule, against the
-//! per-speed rule's 32 × 16 and 16: 7e-6 off at ν = 0.5, 2e-4 at ν = 100).
-//! ΔN is smooth in s (as ν → 0 it goes as ν and ν² ln ν, as ν → ∞ N goes
-//! to 0, both smooth in ln ν): 64 terms reproduce the fine rule to 1.2e-7
-//! in every entry on the whole range (measured, 15 points; 48 terms 8e-6,
-//! 32 terms 5e-4), tested to 5e-7. N is symmetric (to rounding in the
+//! the chord enters. So it is tabulated once. s = ln ν on
+//! [ln NU_MIN, ln NU_MAX] is cut into PIECES equal pieces; on each, mapped
+//! to x ∈ [−1, 1], the change ΔN(ν) = N(ν) − diag(n) is the Chebyshev
+//! series Σ′ c_j T_j(x) of TERMS terms (c_0 halved), its coefficients
+//! from the values at the piece's TERMS Chebyshev points of the fine rule
+//! (`oscillating_wake`'s quadrature with 96 × 48 points and a 24-point
+//! kernel rule, against the per-speed rule's 32 × 16 and 16: 7e-6 off at
+//! ν = 0.5, 2e-4 at ν = 100). ΔN is smooth in s (as ν → 0 it goes as ν
+//! and ν² ln ν, as ν → ∞ N goes to 0, both smooth in ln ν): one series
+//! over the whole range needs 64 terms for 1.2e-7 (48: 8e-6), while 8
+//! pieces of 16 terms reproduce the fine rule to 3e-14 up to ν = 1 and
+//! 8e-9 at ν = 800, and meet at the pieces' ends to 2e-9 (measured; there
+//! the fine rule's quadrature of the oscillating kernel is itself smooth
+//! only to about 1e-9), at a quarter of the cost of one long series. N is symmetric (to rounding in the
 //! quadrature); the table holds its upper triangle.
 //!
 //! Outside the range: below NU_MIN, ΔN = ΔN(NU_MIN)·ν/NU_MIN (its leading
@@ -38,8 +41,10 @@ mod coefficients;
 pub const NU_MIN: f64 = 1e-3;
 /// The tabulated range of ν [-].
 pub const NU_MAX: f64 = 1e3;
-/// Chebyshev terms of the table.
-const TERMS: usize = 64;
+/// Pieces of ln ν of the table.
+const PIECES: usize = 8;
+/// Chebyshev terms a piece.
+const TERMS: usize = 16;
 /// Real numbers per term: the upper triangle of a complex 4 × 4 matrix.
 const ENTRIES: usize = LAGGED_MODES * (LAGGED_MODES + 1);
 
@@ -48,7 +53,11 @@ fn upper() -> impl Iterator<Item = (usize, usize)> {
     (0..LAGGED_MODES).flat_map(|m| (m..LAGGED_MODES).map(move |n| (m, n)))
 }
 
-/// ΔN on the table's range, at x ∈ [−1, 1], by Clenshaw's recurrence.
+/// The table: per piece, per term, the upper triangle's real and imaginary
+/// parts.
+type Table = [[[f64; ENTRIES]; TERMS]; PIECES];
+
+/// ΔN of one piece at x ∈ [−1, 1], by Clenshaw's recurrence.
 fn change_at(x: f64, c: &[[f64; ENTRIES]; TERMS]) -> Matrix {
     let (mut b1, mut b2) = ([0.0; ENTRIES], [0.0; ENTRIES]);
     for cj in c.iter().skip(1).rev() {
@@ -68,10 +77,18 @@ fn change_at(x: f64, c: &[[f64; ENTRIES]; TERMS]) -> Matrix {
     d
 }
 
-/// x ∈ [−1, 1] of ν on the table's range.
-fn to_x(nu: f64) -> f64 {
+/// The piece of ν on the table's range and x ∈ [−1, 1] on it.
+fn locate(nu: f64) -> (usize, f64) {
     let (s0, s1) = (NU_MIN.ln(), NU_MAX.ln());
-    ((2.0 * nu.ln() - s0 - s1) / (s1 - s0)).clamp(-1.0, 1.0)
+    let u = ((nu.ln() - s0) / (s1 - s0) * PIECES as f64).clamp(0.0, PIECES as f64);
+    let p = (u.floor() as usize).min(PIECES - 1);
+    (p, 2.0 * (u - p as f64) - 1.0)
+}
+
+/// ΔN on the table's range.
+fn change(nu: f64, c: &Table) -> Matrix {
+    let (p, x) = locate(nu);
+    change_at(x, &c[p])
 }
 
 /// diag(n) + `change`.
@@ -89,15 +106,15 @@ pub fn operator(nu: f64) -> Matrix {
     operator_from(nu.abs(), &coefficients::COEFFICIENTS)
 }
 
-fn operator_from(nu: f64, c: &[[f64; ENTRIES]; TERMS]) -> Matrix {
+fn operator_from(nu: f64, c: &Table) -> Matrix {
     if nu <= 0.0 {
         return with_prandtl([[Complex::default(); LAGGED_MODES]; LAGGED_MODES]);
     }
     if nu < NU_MIN {
-        let d = change_at(-1.0, c);
+        let d = change(NU_MIN, c);
         return with_prandtl(d.map(|row| row.map(|z| z.scale(nu / NU_MIN))));
     }
-    let n = with_prandtl(change_at(to_x(nu), c));
+    let n = with_prandtl(change(nu, c));
     if nu > NU_MAX {
         return n.map(|row| row.map(|z| z.scale(NU_MAX / nu)));
     }
@@ -116,33 +133,40 @@ mod tests {
         )[0]
     }
 
-    /// The coefficients from the fine rule at the Chebyshev points.
-    fn fit() -> Vec<[f64; ENTRIES]> {
+    /// The coefficients from the fine rule at each piece's Chebyshev
+    /// points.
+    fn fit() -> Vec<Vec<[f64; ENTRIES]>> {
         use std::f64::consts::PI;
         let (s0, s1) = (NU_MIN.ln(), NU_MAX.ln());
-        let values: Vec<[f64; ENTRIES]> = (0..TERMS)
-            .map(|k| {
-                let x = (PI * (k as f64 + 0.5) / TERMS as f64).cos();
-                let n = fine((0.5 * (s0 + s1) + 0.5 * (s1 - s0) * x).exp());
-                let mut v = [0.0; ENTRIES];
-                for (e, (m, p)) in upper().enumerate() {
-                    let diag = if m == p { (2 * m + 1) as f64 } else { 0.0 };
-                    v[2 * e] = n[m][p].re - diag;
-                    v[2 * e + 1] = n[m][p].im;
-                }
-                v
-            })
-            .collect();
-        (0..TERMS)
-            .map(|j| {
-                let mut c = [0.0; ENTRIES];
-                for (k, v) in values.iter().enumerate() {
-                    let t = (j as f64 * PI * (k as f64 + 0.5) / TERMS as f64).cos();
-                    for e in 0..ENTRIES {
-                        c[e] += 2.0 / TERMS as f64 * v[e] * t;
-                    }
-                }
-                c
+        let width = (s1 - s0) / PIECES as f64;
+        (0..PIECES)
+            .map(|p| {
+                let values: Vec<[f64; ENTRIES]> = (0..TERMS)
+                    .map(|k| {
+                        let x = (PI * (k as f64 + 0.5) / TERMS as f64).cos();
+                        let s = s0 + width * (p as f64 + 0.5 * (x + 1.0));
+                        let n = fine(s.exp());
+                        let mut v = [0.0; ENTRIES];
+                        for (e, (m, q)) in upper().enumerate() {
+                            let diag = if m == q { (2 * m + 1) as f64 } else { 0.0 };
+                            v[2 * e] = n[m][q].re - diag;
+                            v[2 * e + 1] = n[m][q].im;
+                        }
+                        v
+                    })
+                    .collect();
+                (0..TERMS)
+                    .map(|j| {
+                        let mut c = [0.0; ENTRIES];
+                        for (k, v) in values.iter().enumerate() {
+                            let t = (j as f64 * PI * (k as f64 + 0.5) / TERMS as f64).cos();
+                            for e in 0..ENTRIES {
+                                c[e] += 2.0 / TERMS as f64 * v[e] * t;
+                            }
+                        }
+                        c
+                    })
+                    .collect()
             })
             .collect()
     }
@@ -161,8 +185,10 @@ mod tests {
     fn table_is_the_fine_rule() {
         // With FLAPLINE_REGENERATE_TABLE=1 the coefficients are written;
         // otherwise the stored table must reproduce the fine rule at points
-        // between its nodes to 5e-7 (measured 1.2e-7 on 15 points: the
-        // series' truncation; the entries are O(1) on the diagonal).
+        // between its nodes to 2e-8 (measured 3e-14 up to ν = 1, 7.6e-9 at
+        // ν = 800, where the fine rule's quadrature of the oscillating
+        // kernel is itself smooth only to about 1e-9; the entries are O(1)
+        // on the diagonal).
         let path = concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/src/corrections/streamwise_table/coefficients.rs"
@@ -173,17 +199,21 @@ mod tests {
                 "//! Generated by `FLAPLINE_REGENERATE_TABLE=1 cargo test --release --lib \
                  streamwise_table` (see `streamwise_table`): the Chebyshev coefficients of \
                  ΔN(ν), one row a term, the upper triangle's real and imaginary parts.\n\n\
-                 #[rustfmt::skip]\npub(super) const COEFFICIENTS: [[f64; super::ENTRIES]; super::TERMS] = [\n",
+                 #[rustfmt::skip]\npub(super) static COEFFICIENTS: super::Table = [\n",
             );
-            for row in &c {
-                s += "    [";
-                for (e, x) in row.iter().enumerate() {
-                    if e % 4 == 0 {
-                        s += "\n        ";
+            for piece in &c {
+                s += "[\n";
+                for row in piece {
+                    s += "[";
+                    for (e, x) in row.iter().enumerate() {
+                        if e % 10 == 0 {
+                            s += "\n";
+                        }
+                        s += &format!("{x:e},");
                     }
-                    s += &format!("{x:e}, ");
+                    s += "],\n";
                 }
-                s += "\n    ],\n";
+                s += "],\n";
             }
             s += "];\n";
             std::fs::write(path, s).expect("write the table");
@@ -191,7 +221,16 @@ mod tests {
         }
         for nu in [1.3e-3, 0.02, 0.25, 0.9, 2.7, 11.0, 140.0, 800.0] {
             let w = worst(&operator(nu), &fine(nu));
-            assert!(w < 5e-7, "ν = {nu}: {w:e}");
+            assert!(w < 2e-8, "ν = {nu}: {w:e}");
+        }
+        // The pieces meet (to 5e-9; measured 1e-10 at ν = 1, 1.9e-9 at
+        // ν = 178, the fine rule's own smoothness there): the curves stay
+        // smooth in speed to that.
+        let (s0, s1) = (NU_MIN.ln(), NU_MAX.ln());
+        for p in 1..PIECES {
+            let nu = (s0 + (s1 - s0) * p as f64 / PIECES as f64).exp();
+            let (a, b) = (operator(nu * (1.0 - 1e-13)), operator(nu * (1.0 + 1e-13)));
+            assert!(worst(&a, &b) < 5e-9, "ν = {nu}: {:e}", worst(&a, &b));
         }
     }
 
