@@ -46,8 +46,9 @@
 //! feedback: there the whole wing's lag is C′ itself).
 //!
 //! Measured against the vortex lattice (the stored VLM values of
-//! tests/validation/vlm_closed_form.csv, the corrected model with
-//! [`Corrections::ALL`](super::Corrections::ALL) and this correction added):
+//! tests/validation/vlm_closed_form.csv, the corrected model with the
+//! strip lag, [`Corrections::STRIP_LAG`](super::Corrections::STRIP_LAG), and
+//! this correction added; measured before the streamwise wake was on):
 //! the model then lags far too little. Issue #12's goals are met in 27 of the 60
 //! goal-region cases (ω = 0.25–1.5), against 50 without it (whole table
 //! 31/78 against 56/78). The thrust and power errors change sign instead

@@ -329,10 +329,7 @@ mod tests {
                 oscillating_wake: false,
                 streamwise_wake: false,
             },
-            Corrections {
-                pitch_rate: true,
-                ..Corrections::ALL
-            },
+            Corrections::STRIP_LAG,
             Corrections {
                 finite_chord: false,
                 finite_amplitude: false,

@@ -547,10 +547,12 @@ mod tests {
     fn free_corrected_trims_take_the_smallest_amplitude() {
         // The trim is the smallest Φ that gives the thrust, where ⟨T⟩ rises
         // with Φ. The body's response changes the free trim's Φ from the
-        // tethered one by a few percent at most (2.3 % at 6 m/s here,
-        // allowed 6 %), while a root past the largest thrust lies 28–39 %
-        // higher: the rock pigeon preset's free trims at 6.0–6.1 m/s took
-        // that root until the joint solve and the secant checked the slope.
+        // tethered one by a few percent at most (4.0 % at 5.95 m/s, the
+        // slowest trim here; 2.3 % at 6 m/s with the strip lag; allowed
+        // 6 %), while a root past the largest thrust lay 28–39 % higher
+        // (with the strip lag): the rock pigeon preset's free trims at
+        // 6.0–6.1 m/s took that root until the joint solve and the secant
+        // checked the slope.
         let p = crate::presets::find("rock_pigeon").unwrap();
         let bird = Bird::paper(p.mass_kg, p.wing_span_m, p.wing_area_m2);
         let stroke = Stroke {
