@@ -11,8 +11,9 @@
 //! corrections change the means and the order of the variants the README
 //! gives. A second test checks the chosen variant on held-out lattice cases.
 
+mod common;
+
 use flapline::corrections::{self, Corrections, Model};
-use flapline::kinematics::WingState;
 use flapline::vlm::{solve, Geometry, VlmConfig};
 use flapline::wingbeat::{Kinematics, Wingbeat};
 
@@ -357,15 +358,6 @@ fn vlm_means(a: f64, omega: f64, kin: &Kinematics) -> Means {
     };
     let k = *kin;
     let r = solve(&cfg, &move |t: f64| (k.state_at(t), 0.0)).expect("valid run");
-    let mean = WingState {
-        root_twist: kin.root_twist.mean,
-        twist_gradient: kin.twist_gradient.mean,
-        pitch: kin.pitch.mean,
-        flap_angle: kin.flap_angle.mean,
-        sweep: kin.sweep.mean,
-        ..Default::default()
-    };
-    let steady = VlmConfig { omega: 0.0, ..cfg };
-    let glide = solve(&steady, &move |_t: f64| (mean, 0.0)).expect("valid steady run");
+    let glide = common::vlm_glide(&cfg, kin);
     [r.mean.lift, r.mean.thrust - glide.mean.thrust, r.mean.power]
 }

@@ -37,10 +37,9 @@
 
 mod common;
 
-use common::heavy;
+use common::{heavy, vlm_glide};
 use flapline::corrections::{self, Corrections, Model};
-use flapline::kinematics::WingState;
-use flapline::vlm::{solve, Geometry, VlmConfig, VlmResult};
+use flapline::vlm::{solve, Geometry, VlmConfig};
 use flapline::wingbeat::{Kinematics, Wingbeat};
 use std::f64::consts::PI;
 use std::fmt::Write as _;
@@ -139,20 +138,6 @@ fn vlm_config(a: f64, omega: f64, (nc, ns, spc): (usize, usize, usize), cyc: usi
         geometry: Geometry::SmallAmplitude,
         ..Default::default()
     }
-}
-
-/// The steady VLM run at the mean angles of `kin` (no flapping).
-fn vlm_glide(cfg: &VlmConfig, kin: &Kinematics) -> VlmResult {
-    let mean = WingState {
-        root_twist: kin.root_twist.mean,
-        twist_gradient: kin.twist_gradient.mean,
-        pitch: kin.pitch.mean,
-        flap_angle: kin.flap_angle.mean,
-        sweep: kin.sweep.mean,
-        ..Default::default()
-    };
-    let steady = VlmConfig { omega: 0.0, ..*cfg };
-    solve(&steady, &move |_t: f64| (mean, 0.0)).expect("valid steady run")
 }
 
 fn vlm(cfg: &VlmConfig, kin: &Kinematics) -> Means {

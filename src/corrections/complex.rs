@@ -37,6 +37,23 @@ impl Complex {
     pub fn scale(self, x: f64) -> Complex {
         Complex::new(self.re * x, self.im * x)
     }
+
+    /// e^z (the tests' direct wake integrals on complex paths).
+    #[cfg(test)]
+    pub(super) fn exp(self) -> Complex {
+        let (s, c) = self.im.sin_cos();
+        Complex::new(c, s).scale(self.re.exp())
+    }
+
+    /// The principal √z (the tests' direct wake integrals).
+    #[cfg(test)]
+    pub(super) fn sqrt(self) -> Complex {
+        let r = self.abs();
+        Complex::new(
+            (0.5 * (r + self.re)).sqrt(),
+            (0.5 * (r - self.re)).sqrt().copysign(self.im),
+        )
+    }
 }
 
 impl Add for Complex {

@@ -271,18 +271,6 @@ pub(super) fn operators_with<const P: usize, const Q: usize, const K: usize>(
 mod tests {
     use super::*;
 
-    /// e^z and √z (principal) for the tests' complex path.
-    fn cexp(z: Complex) -> Complex {
-        let (s, c) = z.im.sin_cos();
-        Complex::new(c, s).scale(z.re.exp())
-    }
-    fn csqrt(z: Complex) -> Complex {
-        let r = z.abs();
-        let re = (0.5 * (r + z.re)).sqrt();
-        let im = (0.5 * (r - z.re)).sqrt().copysign(z.im);
-        Complex::new(re, im)
-    }
-
     /// Y·K(Y) at ν = x, Y = 1 directly from the Biot–Savart form (the
     /// 3-D wake minus its 2-D sheet), ∫₀^∞ e^{−ixξ}[1/R³ + ix(1/R − 1)/ξ]dξ,
     /// R = √(1 + ξ²), on the ray ξ = r·e^{−iπ/4} (the integrand is
@@ -296,10 +284,10 @@ mod tests {
             }
             let xi = dir.scale(r);
             let one = Complex::real(1.0);
-            let rr = csqrt(one + xi * xi);
+            let rr = (one + xi * xi).sqrt();
             let inv_r = one / rr;
             let term = inv_r * inv_r * inv_r + Complex::new(0.0, x) * (inv_r - one) / xi;
-            cexp(Complex::new(0.0, -x) * xi) * term * dir
+            (Complex::new(0.0, -x) * xi).exp() * term * dir
         };
         let simpson = |a: f64, b: f64, n: usize| {
             let h = (b - a) / n as f64;

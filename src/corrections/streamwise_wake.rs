@@ -102,19 +102,6 @@ impl<const N: usize> StreamwiseRule<N> {
 mod tests {
     use super::*;
 
-    /// e^z and √z (principal) for the direct path.
-    fn cexp(z: Complex) -> Complex {
-        let (s, c) = z.im.sin_cos();
-        Complex::new(c, s).scale(z.re.exp())
-    }
-    fn csqrt(z: Complex) -> Complex {
-        let r = z.abs();
-        Complex::new(
-            (0.5 * (r + z.re)).sqrt(),
-            (0.5 * (r - z.re)).sqrt().copysign(z.im),
-        )
-    }
-
     #[test]
     fn kernel_is_the_direct_trailing_integral() {
         // Eq. S against ∫₀^∞ e^{−ixξ}(1 + ξ²)^{−3/2} dξ on the ray
@@ -126,8 +113,8 @@ mod tests {
             let f = |r: f64| {
                 let xi = dir.scale(r);
                 let one = Complex::real(1.0);
-                let inv_r = one / csqrt(one + xi * xi);
-                cexp(Complex::new(0.0, -x) * xi) * inv_r * inv_r * inv_r * dir
+                let inv_r = one / (one + xi * xi).sqrt();
+                (Complex::new(0.0, -x) * xi).exp() * inv_r * inv_r * inv_r * dir
             };
             let simpson = |a: f64, b: f64, n: usize| {
                 let h = (b - a) / n as f64;

@@ -47,6 +47,24 @@ impl Lcg {
     }
 }
 
+/// The steady VLM run of `cfg` at the mean angles of `kin` (no flapping):
+/// the glide whose near-field thrust is T_glide of the validation tables.
+pub fn vlm_glide(
+    cfg: &flapline::vlm::VlmConfig,
+    kin: &flapline::wingbeat::Kinematics,
+) -> flapline::vlm::VlmResult {
+    let mean = flapline::kinematics::WingState {
+        root_twist: kin.root_twist.mean,
+        twist_gradient: kin.twist_gradient.mean,
+        pitch: kin.pitch.mean,
+        flap_angle: kin.flap_angle.mean,
+        sweep: kin.sweep.mean,
+        ..Default::default()
+    };
+    let steady = flapline::vlm::VlmConfig { omega: 0.0, ..*cfg };
+    flapline::vlm::solve(&steady, &move |_t: f64| (mean, 0.0)).expect("valid steady run")
+}
+
 /// Whether to run the heavier VLM cases: in release builds, or with
 /// VLM_HEAVY set (`make test-native` sets it). The debug set stays light.
 pub fn heavy() -> bool {
