@@ -289,14 +289,7 @@ mod tests {
             let term = inv_r * inv_r * inv_r + Complex::new(0.0, x) * (inv_r - one) / xi;
             (Complex::new(0.0, -x) * xi).exp() * term * dir
         };
-        let simpson = |a: f64, b: f64, n: usize| {
-            let h = (b - a) / n as f64;
-            let mut s = f(a) + f(b);
-            for i in 1..n {
-                s = s + f(a + i as f64 * h).scale(if i % 2 == 1 { 4.0 } else { 2.0 });
-            }
-            s.scale(h / 3.0)
-        };
+        let simpson = |a, b, n| super::super::wake_functions::simpson(f, a, b, n);
         let top = 60.0 / x;
         simpson(0.0, 20.0, 4000) + simpson(20.0, top.max(40.0), 20000)
     }

@@ -116,14 +116,7 @@ mod tests {
                 let inv_r = one / (one + xi * xi).sqrt();
                 (Complex::new(0.0, -x) * xi).exp() * inv_r * inv_r * inv_r * dir
             };
-            let simpson = |a: f64, b: f64, n: usize| {
-                let h = (b - a) / n as f64;
-                let mut s = f(a) + f(b);
-                for i in 1..n {
-                    s = s + f(a + i as f64 * h).scale(if i % 2 == 1 { 4.0 } else { 2.0 });
-                }
-                s.scale(h / 3.0)
-            };
+            let simpson = |a, b, n| super::super::wake_functions::simpson(f, a, b, n);
             let d = simpson(0.0, 20.0, 4000) + simpson(20.0, (60.0 / x).max(40.0), 20000);
             let k = kernel(x);
             assert!((k - d).abs() < 1e-7, "x = {x}: {k:?} vs {d:?}");

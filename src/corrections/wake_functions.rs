@@ -127,6 +127,23 @@ pub fn x_k1(x: f64) -> f64 {
     }
 }
 
+/// Simpson's rule for a complex integrand on [a, b] with n (even)
+/// intervals: the tests' direct wake integrals on complex paths.
+#[cfg(test)]
+pub(super) fn simpson(
+    f: impl Fn(f64) -> super::Complex,
+    a: f64,
+    b: f64,
+    n: usize,
+) -> super::Complex {
+    let h = (b - a) / n as f64;
+    let mut s = f(a) + f(b);
+    for i in 1..n {
+        s = s + f(a + i as f64 * h).scale(if i % 2 == 1 { 4.0 } else { 2.0 });
+    }
+    s.scale(h / 3.0)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
