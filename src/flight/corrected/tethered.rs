@@ -1,0 +1,115 @@
+//! The corrected model's tethered trim by its closed-form means
+//! (`corrections::tethered`).
+
+use super::bracket::{bracketed_amplitude, checked_root_angle};
+use super::{TrimStart, WARM_STEP};
+use crate::corrections;
+use crate::flight::trim::NoTrim;
+use crate::flight::Flight;
+use crate::solve;
+use crate::wingbeat;
+
+impl Flight {
+    /// Tethered trim of the corrected model by its closed-form means
+    /// (`corrections::tethered`): ᾱ_g0 exactly from the lift at each Φ, Φ
+    /// by the secant method from the quasi-steady closed form's amplitude
+    /// (the same wing without the amplitude and frequency corrections), or
+    /// along a grid from the last trims (`warm`, which it updates), at speed
+    /// v [m/s] for the mean lift and thrust [ρSv²].
+    pub(in crate::flight) fn trim_tethered_corrected(
+        &self,
+        ev: &corrections::tethered::Tethered,
+        v: f64,
+        alpha0: f64,
+        (lift, thrust): (f64, f64),
+        warm: Option<&mut Option<TrimStart>>,
+    ) -> Result<(f64, f64, corrections::tethered::Means), NoTrim> {
+        let omega = self.omega(v);
+        let p0 = self.quasi_steady_amplitude(omega, alpha0, thrust)?;
+        let guess = std::cell::Cell::new(alpha0);
+        let at = |phi: f64| {
+            let amp = ev.amplitude(phi);
+            let a = ev.root_angle_with(lift, guess.get(), &amp);
+            guess.set(a);
+            let m = ev.means_with(a, &amp);
+            (a, m, m.thrust - thrust)
+        };
+        // The secant on Φ² (the thrust excess is linear in Φ² but for the
+        // corrections' terms of higher order, so a few steps) from (x0, f0)
+        // and x1; None if it leaves [0, π²] or stalls. Steps in Φ² below
+        // 2e-13·Φ² are steps in Φ below 1e-13·Φ. With the root, the slope
+        // of the last secant.
+        let secant = |(mut x0, mut f0): (f64, f64), mut x1: f64| {
+            for _ in 0..SECANT_STEPS {
+                let phi = x1.sqrt();
+                let (a, m, f1) = at(phi);
+                let step = solve::secant_step((x0, f0), (x1, f1));
+                if !step.is_finite() {
+                    return None;
+                }
+                if step.abs() <= 2e-13 * x1.max(1e-6) {
+                    return Some((a, phi, m, (f1 - f0) / (x1 - x0)));
+                }
+                (x0, f0) = (x1, f1);
+                x1 += step;
+                if !(0.0..=wingbeat::FLAP_AMPLITUDE_MAX.powi(2)).contains(&x1) {
+                    return None;
+                }
+            }
+            None
+        };
+        let last = match warm.as_deref().copied() {
+            Some(Some(TrimStart::Tethered { ratio, slope })) => Some((ratio, slope)),
+            _ => None,
+        };
+        let keep = |warm: Option<&mut Option<TrimStart>>, phi: f64, slope: f64| {
+            if let Some(w) = warm {
+                let mut ratio = last.map_or_else(Default::default, |(r, _)| r);
+                ratio.push(v, phi / p0);
+                *w = (slope > 0.0).then_some(TrimStart::Tethered {
+                    ratio,
+                    slope: slope / (omega * omega),
+                });
+            }
+        };
+        // Along a grid: from the last trims' ratio to the quasi-steady
+        // amplitude, extrapolated, the first step by the last slope; kept
+        // where Φ moved by at most WARM_STEP from that prediction and the
+        // thrust rises there (the same trim continued, not another root).
+        if let Some((Some(ratio), slope)) = last.map(|(r, s)| (r.predict(v), s)) {
+            let x0 = (ratio * p0).powi(2);
+            let (_, _, f0) = at(x0.sqrt());
+            let x1 = x0 - f0 / (slope * omega * omega);
+            let found = secant((x0, f0), x1)
+                .filter(|&(_, phi, _, s)| (phi / (ratio * p0) - 1.0).abs() <= WARM_STEP && s > 0.0);
+            if let Some((a, phi, m, s)) = found {
+                if checked_root_angle(a).is_ok() {
+                    keep(warm, phi, s);
+                    return Ok((a, phi, m));
+                }
+            }
+            guess.set(alpha0);
+        }
+        // From the quasi-steady estimate; if the secant fails, a bracket
+        // and the Illinois method.
+        let (x0, x1) = (p0 * p0, p0 * p0 * (1.0 + 2e-3) + 1e-18);
+        let (_, _, f0) = at(p0);
+        if let Some((a, phi, m, s)) = secant((x0, f0), x1) {
+            checked_root_angle(a)?;
+            keep(warm, phi, s);
+            return Ok((a, phi, m));
+        }
+        if let Some(w) = warm {
+            *w = None;
+        }
+        guess.set(alpha0);
+        let phi = bracketed_amplitude(|phi| at(phi).2, p0)?;
+        let (a, m, _) = at(phi);
+        checked_root_angle(a)?;
+        Ok((a, phi, m))
+    }
+}
+
+/// Secant steps of the corrected tethered trim before it falls back to a
+/// bracket.
+const SECANT_STEPS: usize = 12;
