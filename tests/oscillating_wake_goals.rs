@@ -13,28 +13,12 @@
 
 mod common;
 
+use common::validation::{
+    cycles, goal_differences, meets_goals, vlm_config, wingbeat, ALPHA, GOAL_OMEGA, MESH,
+};
 use flapline::corrections::{self, Corrections, Model};
-use flapline::vlm::{solve, Geometry, VlmConfig};
-use flapline::wingbeat::{Kinematics, Wingbeat};
-
-/// Mean root twist ᾱ_g0 of the table [rad] (tests/vlm_validation.rs).
-const ALPHA: f64 = 0.05;
-/// Issue #12's goal region ω = 0.25–1.5 and goals [%]: |ΔL|, |ΔP| ≤ 4,
-/// |ΔT*| ≤ 8 (of max(|P|, |T_f|)).
-const GOAL_OMEGA: (f64, f64) = (0.25, 1.5);
-const GOAL: [f64; 3] = [4.0, 8.0, 4.0];
-
-/// The wingbeat of a table case (as `wingbeat` in tests/vlm_validation.rs).
-fn wingbeat(phi: f64, omega: f64, kappa: f64) -> Kinematics {
-    Wingbeat {
-        omega,
-        flap_amplitude: phi,
-        twist_ratio: kappa,
-        mean_root_twist: ALPHA,
-        ..Default::default()
-    }
-    .kinematics()
-}
+use flapline::vlm::solve;
+use flapline::wingbeat::Kinematics;
 
 /// Lift, flapping thrust ⟨T⟩ − T_glide and power [ρSv², ρSv², ρSv³].
 type Means = [f64; 3];
@@ -96,22 +80,8 @@ fn cases() -> Vec<Case> {
 
 fn means(c: &Case, model: Model) -> Means {
     let wing = corrections::wing(c.a, model).expect("valid aspect ratio");
-    let r = corrections::analyse(&wing, &wingbeat(c.phi, c.omega, c.kappa), model);
+    let r = corrections::analyse(&wing, &wingbeat(c.phi, c.omega, c.kappa, ALPHA), model);
     [r.mean.lift, r.mean.thrust - r.glide_thrust, r.mean.power]
-}
-
-/// ΔL, ΔT* (of max(|P|, |T_f|)), ΔP of `m` from the VLM [%].
-fn differences(m: &Means, vlm: &Means) -> [f64; 3] {
-    let t_ref = vlm[2].abs().max(vlm[1].abs());
-    [
-        100.0 * (m[0] - vlm[0]) / vlm[0].abs(),
-        100.0 * (m[1] - vlm[1]) / t_ref,
-        100.0 * (m[2] - vlm[2]) / vlm[2].abs(),
-    ]
-}
-
-fn meets(d: &[f64; 3]) -> bool {
-    d.iter().zip(GOAL).all(|(d, g)| d.abs() <= g)
 }
 
 /// The goal-region count and the worst |ΔL|, |ΔT*|, |ΔP| of `model`, with
@@ -121,10 +91,10 @@ fn score(cases: &[Case], model: Model) -> (usize, [f64; 3], Vec<[f64; 3]>) {
     let mut count = 0;
     let mut all = Vec::new();
     for c in cases {
-        let d = differences(&means(c, model), &c.vlm);
+        let d = goal_differences(means(c, model), c.vlm);
         all.push(d);
         if (GOAL_OMEGA.0..=GOAL_OMEGA.1).contains(&c.omega) {
-            count += meets(&d) as usize;
+            count += meets_goals(&d) as usize;
             for (w, x) in worst.iter_mut().zip(d) {
                 *w = w.max(x.abs());
             }
@@ -158,7 +128,7 @@ fn oscillating_wake_against_the_stored_vlm() {
         .iter()
         .filter(|c| (GOAL_OMEGA.0..=GOAL_OMEGA.1).contains(&c.omega))
         .count();
-    let whole0 = d0.iter().filter(|d| meets(d)).count();
+    let whole0 = d0.iter().filter(|d| meets_goals(d)).count();
     println!("baseline (Corrections::STRIP_LAG): {n0}/{goal_cases} (whole table {whole0}/78), worst |ΔL| {:.2} %, |ΔT*| {:.2} %, |ΔP| {:.2} %", w0[0], w0[1], w0[2]);
     let ow = |streamwise_wake: bool, pitch_rate: bool| Corrections {
         oscillating_wake: true,
@@ -199,7 +169,7 @@ fn oscillating_wake_against_the_stored_vlm() {
     let mut moved = 0;
     for (name, c) in variants {
         let (n, w, d) = score(&cases, Model::Corrected(c));
-        let whole = d.iter().filter(|d| meets(d)).count();
+        let whole = d.iter().filter(|d| meets_goals(d)).count();
         println!(
             "\n{name}: {n}/{goal_cases} (whole table {whole}/78), worst |ΔL| {:.2} %, |ΔT*| {:.2} %, |ΔP| {:.2} %",
             w[0], w[1], w[2]
@@ -211,7 +181,7 @@ fn oscillating_wake_against_the_stored_vlm() {
                 continue;
             }
             moved += ((a[2] - b[2]).abs() > 0.01) as usize;
-            let mark = match (meets(a), meets(b)) {
+            let mark = match (meets_goals(a), meets_goals(b)) {
                 (false, true) => {
                     fixed += 1;
                     "fixed"
@@ -286,14 +256,7 @@ fn held_out_cases() {
     for a in [7.0, 10.0] {
         for omega in [0.4, 0.75, 1.25] {
             for kappa in [0.2, 0.7] {
-                let kin = Wingbeat {
-                    omega,
-                    flap_amplitude: phi,
-                    twist_ratio: kappa,
-                    mean_root_twist: alpha,
-                    ..Default::default()
-                }
-                .kinematics();
+                let kin = wingbeat(phi, omega, kappa, alpha);
                 let vlm = vlm_means(a, omega, &kin);
                 let mut line = format!("A = {a}, ω = {omega}, κ = {kappa}:");
                 for (k, c) in [Corrections::STRIP_LAG, streamwise_pitch]
@@ -304,11 +267,11 @@ fn held_out_cases() {
                     let wing = corrections::wing(a, model).expect("valid aspect ratio");
                     let r = corrections::analyse(&wing, &kin, model);
                     let m = [r.mean.lift, r.mean.thrust - r.glide_thrust, r.mean.power];
-                    let d = differences(&m, &vlm);
+                    let d = goal_differences(m, vlm);
                     for (w, x) in worst[k].iter_mut().zip(d) {
                         *w = w.max(x.abs());
                     }
-                    let ok = meets(&d);
+                    let ok = meets_goals(&d);
                     *[&mut base, &mut variant][k] += ok as usize;
                     line += &format!(
                         "  {:+.1} {:+.1} {:+.1}{}",
@@ -339,23 +302,7 @@ fn held_out_cases() {
 /// The lattice's lift, flapping thrust and power of `kin` (the table's
 /// discretisation; T_glide from a steady run at the mean angles).
 fn vlm_means(a: f64, omega: f64, kin: &Kinematics) -> Means {
-    let cycles = if omega <= 0.5 {
-        2
-    } else if omega <= 1.0 {
-        3
-    } else {
-        4
-    };
-    let cfg = VlmConfig {
-        aspect_ratio: a,
-        chordwise_panels: 8,
-        spanwise_panels: 32,
-        steps_per_cycle: 40,
-        cycles,
-        omega,
-        geometry: Geometry::SmallAmplitude,
-        ..Default::default()
-    };
+    let cfg = vlm_config(a, omega, MESH, cycles(omega));
     let k = *kin;
     let r = solve(&cfg, &move |t: f64| (k.state_at(t), 0.0)).expect("valid run");
     let glide = common::vlm_glide(&cfg, kin);

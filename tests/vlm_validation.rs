@@ -37,10 +37,13 @@
 
 mod common;
 
+use common::validation::{
+    cycles, goal_differences, vlm_config, wingbeat, ALPHA, GOAL, GOAL_OMEGA, MESH,
+};
 use common::{heavy, vlm_glide};
 use flapline::corrections::{self, Corrections, Model};
 use flapline::vlm::{solve, Geometry, VlmConfig};
-use flapline::wingbeat::{Kinematics, Wingbeat};
+use flapline::wingbeat::Kinematics;
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -52,47 +55,11 @@ const PHI: f64 = 0.2;
 const PHI_LARGE: f64 = 0.35;
 const OMEGA_LARGE: [f64; 4] = [0.25, 0.5, 1.0, 1.5];
 const KAPPA_LARGE: [f64; 2] = [0.0, 0.9];
-/// Issue #12's goal region: ω from 0.25 to 1.5 (all A, κ and Φ here).
-const GOAL_OMEGA: (f64, f64) = (0.25, 1.5);
-/// Issue #12's goals for the corrected model [%]: mean lift and power
-/// within 4 %, flapping thrust within 8 % of max(|P|, |T_f|).
-const GOAL: [f64; 3] = [4.0, 8.0, 4.0];
-/// Mean root twist ᾱ_g0 [rad].
-const ALPHA: f64 = 0.05;
 const ASPECT: [f64; 3] = [6.0, 8.0, 12.0];
 const OMEGA: [f64; 6] = [0.1, 0.25, 0.5, 1.0, 1.5, 2.0];
 const KAPPA: [f64; 3] = [0.0, 0.5, 0.9];
 /// The closed form is "within 5 %" when every |Δ| is at most this [%].
 const WITHIN: f64 = 5.0;
-
-/// Chordwise and spanwise panels, steps per cycle of the table.
-const MESH: (usize, usize, usize) = (8, 32, 40);
-
-/// Cycles marched at ω: the averaged (last) cycle starts after
-/// 2π(cycles − 1)/ω ≥ 8.4 semi-spans of wake (9.4 except at ω = 1.5). One more cycle changes the
-/// VLM's mean lift by at most 0.03 % and its flapping thrust and power by
-/// at most 0.06 % (measured at the grid's corners, ω = 0.1 and 2, in
-/// `table_discretisation_is_converged`).
-fn cycles(omega: f64) -> usize {
-    if omega <= 0.5 {
-        2
-    } else if omega <= 1.0 {
-        3
-    } else {
-        4
-    }
-}
-
-fn wingbeat(phi: f64, omega: f64, kappa: f64, alpha: f64) -> Kinematics {
-    Wingbeat {
-        omega,
-        flap_amplitude: phi,
-        twist_ratio: kappa,
-        mean_root_twist: alpha,
-        ..Default::default()
-    }
-    .kinematics()
-}
 
 /// Cycle means of one model [ρSv², ρSv³, -].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -127,19 +94,6 @@ fn model_means(a: f64, kin: &Kinematics, model: Model) -> Means {
     }
 }
 
-fn vlm_config(a: f64, omega: f64, (nc, ns, spc): (usize, usize, usize), cyc: usize) -> VlmConfig {
-    VlmConfig {
-        aspect_ratio: a,
-        chordwise_panels: nc,
-        spanwise_panels: ns,
-        steps_per_cycle: spc,
-        cycles: cyc,
-        omega,
-        geometry: Geometry::SmallAmplitude,
-        ..Default::default()
-    }
-}
-
 fn vlm(cfg: &VlmConfig, kin: &Kinematics) -> Means {
     let k = *kin;
     let r = solve(cfg, &move |t: f64| (k.state_at(t), 0.0)).expect("valid run");
@@ -158,19 +112,19 @@ fn pct(cf: f64, vlm: f64) -> f64 {
 
 /// The four differences of a model from the VLM [%]: ΔL, ΔT (flapping
 /// thrust, relative to |T_f| for the paper's columns or to
-/// max(|P|, |T_f|) for the goal measure), ΔP, Δη.
+/// max(|P|, |T_f|) for the goal measure, `goal_differences`), ΔP, Δη.
 fn differences(m: &Means, vlm: &Means, goal_measure: bool) -> [f64; 4] {
-    let t_ref = if goal_measure {
-        vlm.power.abs().max(vlm.flap_thrust().abs())
+    let three = |m: &Means| [m.lift, m.flap_thrust(), m.power];
+    let [l, t, p] = if goal_measure {
+        goal_differences(three(m), three(vlm))
     } else {
-        vlm.flap_thrust().abs()
+        [
+            pct(m.lift, vlm.lift),
+            pct(m.flap_thrust(), vlm.flap_thrust()),
+            pct(m.power, vlm.power),
+        ]
     };
-    [
-        pct(m.lift, vlm.lift),
-        100.0 * (m.flap_thrust() - vlm.flap_thrust()) / t_ref,
-        pct(m.power, vlm.power),
-        pct(m.efficiency(), vlm.efficiency()),
-    ]
+    [l, t, p, pct(m.efficiency(), vlm.efficiency())]
 }
 
 /// The corrected model with the given corrections.

@@ -6,6 +6,8 @@
 // the rest would be reported as dead code in that crate.
 #![allow(dead_code)]
 
+pub mod validation;
+
 use flapline::flight::{self, Bird, BirdSpec, Flight, Mode, Stroke};
 use flapline::presets;
 
