@@ -179,6 +179,20 @@ impl<const N: usize> KernelRule<N> {
     }
 }
 
+/// Prandtl's quasi-steady trailing operator diag(n) on the odd modes
+/// n = 1, 3, …: eq. N at ν = 0.
+pub fn prandtl() -> Matrix {
+    std::array::from_fn(|m| {
+        std::array::from_fn(|n| {
+            if m == n {
+                Complex::real((2 * m + 1) as f64)
+            } else {
+                Complex::default()
+            }
+        })
+    })
+}
+
 /// The outer wake whose downwash eq. N projects.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum OuterWake {
@@ -216,11 +230,7 @@ pub(super) fn operators_with<const P: usize, const Q: usize, const K: usize>(
     omega: f64,
     wake: OuterWake,
 ) -> [Matrix; 2] {
-    let mut n_op = [[Complex::default(); LAGGED_MODES]; LAGGED_MODES];
-    for (m, row) in n_op.iter_mut().enumerate() {
-        row[m] = Complex::real((2 * m + 1) as f64);
-    }
-    let mut ops = [n_op; 2];
+    let mut ops = [prandtl(); 2];
     if omega <= 0.0 {
         return ops;
     }

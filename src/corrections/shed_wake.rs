@@ -40,7 +40,7 @@ use std::f64::consts::PI;
 
 use super::complex::Complex;
 use super::finite_wing_lag;
-use super::oscillating_wake::Matrix;
+use super::oscillating_wake::{prandtl, Matrix};
 
 /// Modes n = 1, 3, …, 2·LAGGED_MODES − 1 carry the lag; higher modes stay
 /// quasi-steady. The change of mode n is ∝ (R_n − 1)·(its share of a load);
@@ -137,15 +137,11 @@ fn lag_matrices_with<const J: usize>(
     }
     let mut out = [[[Complex::default(); LAGGED_MODES]; LAGGED_MODES]; J];
     for (j, (g, o)) in gs.iter().zip(out.iter_mut()).enumerate() {
+        let t = trailing.map_or_else(prandtl, |t| t[j]);
         let mut mat = [[Complex::default(); LAGGED_MODES]; LAGGED_MODES];
         for m in 0..LAGGED_MODES {
             for n in 0..LAGGED_MODES {
-                mat[m][n] = g[m.min(n)][m.max(n)].scale(0.5 * series_aspect);
-                match trailing {
-                    Some(t) => mat[m][n] = mat[m][n] + t[j][m][n],
-                    None if m == n => mat[m][m] = mat[m][m] + Complex::real((2 * m + 1) as f64),
-                    None => {}
-                }
+                mat[m][n] = g[m.min(n)][m.max(n)].scale(0.5 * series_aspect) + t[m][n];
             }
         }
         *o = invert(mat);

@@ -31,7 +31,7 @@
 //! and checked against the fine rule by the tests.
 
 use super::complex::Complex;
-use super::oscillating_wake::Matrix;
+use super::oscillating_wake::{prandtl, Matrix};
 use super::shed_wake::LAGGED_MODES;
 
 #[path = "streamwise_table/coefficients.rs"]
@@ -91,13 +91,10 @@ fn change(nu: f64, c: &Table) -> Matrix {
     change_at(x, &c[p])
 }
 
-/// diag(n) + `change`.
+/// Prandtl's diag(n) + `change`.
 fn with_prandtl(change: Matrix) -> Matrix {
-    let mut n = change;
-    for (m, row) in n.iter_mut().enumerate() {
-        row[m] = row[m] + Complex::real((2 * m + 1) as f64);
-    }
-    n
+    let p = prandtl();
+    std::array::from_fn(|m| std::array::from_fn(|n| p[m][n] + change[m][n]))
 }
 
 /// The trailing operator N(ν) of the streamwise wake at ν ≥ 0 [-] from
