@@ -320,11 +320,9 @@ impl Flight {
         let pa = self.bird.power_available_w.max(1e-12);
         let cmax = self.bird.max_lift_coefficient;
         let rho_sv3 = self.density * self.one_wing * v.powi(3);
-        // The response depends on the mean α0 only through the sweep's
-        // pitching moment (−λ·M_x) and the thrust's moment about a root
-        // above the centre of mass: without both, the frozen cycle is exact
-        // at every angle and one round is the answer.
-        let exact = self.stroke.sweep_amplitude == 0.0 && self.bird.root_above_m == 0.0;
+        // With the response independent of the mean α0 the frozen cycle is
+        // exact at every angle and one round is the answer.
+        let exact = self.response_is_fixed();
         let (mut g, mut width) = (g_t, 1e-4 + 1e-3 * g_t.abs());
         for _ in 0..8 {
             let (lift, _) = self.requirements(v, g);

@@ -233,9 +233,11 @@ impl Flight {
     /// For a quadratic model the mean lift is exactly linear in ᾱ_g0: two
     /// cycles at ᾱ_g0 = `alpha0` and `alpha0` + 1 give the ᾱ_g0 of the
     /// required lift, a third its cycle. For the corrected model it is a
-    /// cubic (the third-order angle terms), solved by the secant method on
-    /// the lift alone, with one weight cos ϕ(t) for every cycle (the flap
-    /// signal does not depend on ᾱ_g0).
+    /// cubic (the third-order angle terms), exactly so where the body's
+    /// response does not depend on ᾱ_g0: then the cubic through four
+    /// lifts and its root, otherwise the secant method on the lift alone;
+    /// one weight cos ϕ(t) serves every cycle (the flap signal does not
+    /// depend on ᾱ_g0).
     pub(super) fn free_at(
         &self,
         omega: f64,
@@ -250,12 +252,10 @@ impl Flight {
                 // The root angle of the lift alone, then the whole cycle
                 // there.
                 let k0 = kin(alpha0);
-                // The body's response depends on the mean root angle only
-                // through the sweep's pitching moment and the thrust's
-                // moment about a root above the centre of mass: without
-                // both, the flown kinematics at another angle are these
-                // with the root twist shifted (no new response).
-                let fixed = self.stroke.sweep_amplitude == 0.0 && self.bird.root_above_m == 0.0;
+                // Where the body's response does not depend on the mean
+                // root angle, the flown kinematics at another angle are
+                // these with the root twist shifted (no new response).
+                let fixed = self.response_is_fixed();
                 let kin = |a: f64| {
                     if fixed {
                         crate::wingbeat::Kinematics {

@@ -296,6 +296,15 @@ impl Flight {
         corrections::analyse_using(&self.wing, &kin, self.model, setup)
     }
 
+    /// Whether the body's response to the wingbeat does not depend on the
+    /// mean root angle: it does only through the sweep's pitching moment
+    /// (−λ·M_x) and the thrust's moment about a root above the centre of
+    /// mass, so without both the flown kinematics at another mean angle are
+    /// these with the root twist shifted.
+    fn response_is_fixed(&self) -> bool {
+        self.stroke.sweep_amplitude == 0.0 && self.bird.root_above_m == 0.0
+    }
+
     /// The kinematics of the wingbeat of amplitude Φ as flown: in free
     /// flight with the body's response.
     fn flown(&self, omega: f64, alpha0: f64, phi: f64) -> crate::wingbeat::Kinematics {
