@@ -206,7 +206,8 @@ pub enum OuterWake {
 }
 
 /// The trailing operator N(ν) of eq. N at span-reduced frequency ν ≥ 0 [-]
-/// for the outer wake `wake`.
+/// for the outer wake `wake`, by the per-speed quadrature (the corrected
+/// model takes the streamwise one from `streamwise_table` instead).
 pub fn trailing_operator(nu: f64, wake: OuterWake) -> Matrix {
     operators_with::<OUTER, INNER, KERNEL_POINTS>(nu, wake)[0]
 }
