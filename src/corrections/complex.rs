@@ -28,9 +28,10 @@ impl Complex {
         Complex::new(self.re, -self.im)
     }
 
-    /// |z|.
+    /// |z| (the square root of the sum of squares: the model's values are
+    /// far from where `hypot`'s guard against overflow matters).
     pub fn abs(self) -> f64 {
-        self.re.hypot(self.im)
+        (self.re * self.re + self.im * self.im).sqrt()
     }
 
     /// self·x for real x.

@@ -198,7 +198,8 @@ impl Frozen {
         let at_c1 = |c1: f64| {
             let h = |(a0, a1): (C, C)| a0.scale(sl.per_alpha0).add(a1.scale(c1));
             let swing = h(self.flap).scale(phi).add(h(self.rest));
-            (sl.per_alpha0 * alpha0 + c1 * self.alpha1).abs() + swing.0.hypot(swing.1)
+            (sl.per_alpha0 * alpha0 + c1 * self.alpha1).abs()
+                + (swing.0 * swing.0 + swing.1 * swing.1).sqrt()
         };
         at_c1(sl.per_alpha1_root).max(at_c1(sl.per_alpha1_tip))
     }
