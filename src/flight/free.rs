@@ -85,7 +85,13 @@ impl FreeCycle {
 
     /// The cycle mean of the load `q` as a quadratic in Φ.
     pub(super) fn quadratic(&self, q: &QuadForm) -> Quadratic {
-        let (qf, qs) = (times(q, &self.per_flap), times(q, &self.rest));
+        let qf = times(q, &self.per_flap);
+        if self.rest.iter().all(|x| x.0 == 0.0 && x.1 == 0.0) {
+            // No sweep: the terms of the sweep's forcing are zeros (the
+            // same numbers, without the second product).
+            return (half_re(&self.per_flap, &qf), 0.0, q.eval(&self.mean));
+        }
+        let qs = times(q, &self.rest);
         (
             half_re(&self.per_flap, &qf),
             2.0 * half_re(&self.per_flap, &qs),
