@@ -113,6 +113,18 @@ pub struct Response {
 /// The periodic body response to the wingbeat `kin` (whose pitch and heave
 /// are ignored and replaced), and the kinematics including it.
 pub fn respond(wing: &Wing, body: &Body, kin: &Kinematics) -> (Response, Kinematics) {
+    respond_using(wing, body, kin, None)
+}
+
+/// [`respond`] with the body's system at `kin`'s frequency already built
+/// (`system`, for a mean state whose response is that of `kin`'s: the
+/// caller's to know), or built here about `kin`'s mean if None.
+pub(crate) fn respond_using(
+    wing: &Wing,
+    body: &Body,
+    kin: &Kinematics,
+    system: Option<&BodyResponse>,
+) -> (Response, Kinematics) {
     let w = kin.omega;
     let mut free = *kin;
     free.pitch = Signal::default();
@@ -127,7 +139,15 @@ pub fn respond(wing: &Wing, body: &Body, kin: &Kinematics) -> (Response, Kinemat
     let u = free.load_signals();
     let mean: [f64; var::LEN] = std::array::from_fn(|i| u[i].mean);
     let base: [C; var::LEN] = std::array::from_fn(|i| C::of(&u[i]));
-    let [(z, theta)] = BodyResponse::new(wing, body, w, &mean).to([&base]);
+    let built;
+    let system = match system {
+        Some(s) => s,
+        None => {
+            built = BodyResponse::new(wing, body, w, &mean);
+            &built
+        }
+    };
+    let [(z, theta)] = system.to([&base]);
     let heave = z.signal();
     let pitch = theta.signal();
     free.pitch = pitch;

@@ -41,7 +41,7 @@ pub(super) use means::{Core, Extra, TwistTerms};
 
 use super::finite_amplitude::WeightForm;
 use super::Corrections;
-use crate::lifting_line::{Loads, QuadForm, Wing};
+use crate::lifting_line::{var, Loads, QuadForm, Wing};
 use crate::wingbeat::{self, Cycle, Kinematics, Signal, POWER_FLOOR};
 
 /// Analyse one cycle with the corrections `c`, on `wing` (which carries
@@ -87,6 +87,20 @@ impl Setup {
         analyse_with(wing, kin, self.corrections, &self.core, w)
     }
 
+    /// The mean lift, thrust and power of [`Setup::analyse_weighted`] and
+    /// its largest section lift (the same numbers), without the rest of
+    /// the cycle (moments, side force, efficiencies): what a climb's
+    /// residual needs.
+    pub fn means_weighted(&self, wing: &Wing, kin: &Kinematics, w: &WeightForm) -> CycleMeans {
+        let u = kin.load_signals();
+        let g = wingbeat::gram(&u);
+        let m = means_of(wing, &u, &g, kin, &self.core, w);
+        CycleMeans {
+            max_section_lift: wingbeat::max_section_lift(wing, &u[var::ALPHA0], &u[var::ALPHA1]),
+            ..m
+        }
+    }
+
     /// The mean lift of [`Setup::analyse`] alone [ρSv²] (the same number,
     /// without the rest of the cycle), with `w` as in
     /// [`Setup::analyse_weighted`].
@@ -104,6 +118,47 @@ impl Setup {
     }
 }
 
+/// The corrected mean lift, thrust and power of one cycle and its largest
+/// section lift.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CycleMeans {
+    /// Mean lift [ρSv²].
+    pub lift: f64,
+    /// Mean thrust [ρSv²].
+    pub thrust: f64,
+    /// Mean power [ρSv³].
+    pub power: f64,
+    /// Mean drag D = P − T, the induced drag with the shed wake's energy
+    /// [ρSv²].
+    pub induced_drag: f64,
+    /// Largest section |c_l| over span and cycle [-] (quasi-steady, on the
+    /// corrected wing).
+    pub max_section_lift: f64,
+}
+
+/// The corrected lift, thrust, power and drag of the load signals `u` with
+/// Gram matrix `g` (`wingbeat::gram`): the paper's quasi-steady power plus
+/// the parts' change, the parts' lift and drag, and T = P − D. The largest
+/// section lift is left at 0 (the caller's, where it needs it).
+fn means_of(
+    wing: &Wing,
+    u: &[Signal; var::LEN],
+    g: &[[f64; var::LEN]; var::LEN],
+    kin: &Kinematics,
+    core: &Core,
+    w: &WeightForm,
+) -> CycleMeans {
+    let p = core.parts(u, w, &core.extra(kin));
+    let power = wingbeat::mean_by_gram(&wing.forms().power, g) + p.power_change;
+    CycleMeans {
+        lift: p.lift,
+        thrust: power - p.drag,
+        power,
+        induced_drag: p.drag,
+        max_section_lift: 0.0,
+    }
+}
+
 fn analyse_with(
     wing: &Wing,
     kin: &Kinematics,
@@ -112,31 +167,25 @@ fn analyse_with(
     w: &WeightForm,
 ) -> Cycle {
     let u = kin.load_signals();
-    // The paper's means that stay (moments, side force, and the
-    // quasi-steady power that the parts correct) from one Gram matrix of
-    // the signals; lift, thrust and induced drag are the parts' (set below,
-    // with the efficiencies).
+    // The paper's means that stay (moments, side force) from one Gram
+    // matrix of the signals; lift, thrust, power and induced drag are the
+    // corrected ones (`means_of`, with the efficiencies below).
     let g = wingbeat::gram(&u);
     let forms = wing.forms();
     let paper = |q: &QuadForm| wingbeat::mean_by_gram(q, &g);
+    let m = means_of(wing, &u, &g, kin, core, w);
     let means = Loads {
-        lift: 0.0,
-        thrust: 0.0,
+        lift: m.lift,
+        thrust: m.thrust,
         side_force: paper(&forms.side_force),
-        power: paper(&forms.power),
-        induced_drag: 0.0,
+        power: m.power,
+        induced_drag: m.induced_drag,
         roll_moment: paper(&forms.roll_moment),
         pitch_moment: paper(&forms.pitch_moment),
         yaw_moment: paper(&forms.yaw_moment),
     };
     let mut cycle = wingbeat::cycle_of(wing, &u, means);
-    let extra = core.extra(kin);
-    let p = core.parts(&u, w, &extra);
-    let mean = &mut cycle.mean;
-    mean.lift = p.lift;
-    mean.power += p.power_change;
-    mean.induced_drag = p.drag;
-    mean.thrust = mean.power - p.drag;
+    let mean = cycle.mean;
     if c.finite_amplitude {
         cycle.glide_thrust *= kin.flap_angle.mean.cos();
     }
@@ -197,6 +246,51 @@ mod tests {
             (c.mean.induced_drag, paper.mean.induced_drag),
         ] {
             assert!(close(x, y, 1e-12), "{x} vs {y}");
+        }
+    }
+
+    #[test]
+    fn means_alone_are_the_cycle_analysis_means() {
+        // `Setup::means_weighted` (a climb's residual) and the whole cycle
+        // analysis must give the same lift, thrust, power, induced drag and
+        // largest section lift: bit for bit, on a wingbeat with a sweep, a
+        // body pitch and a heave (as free flight has them).
+        let wing = corrections::wing(7.0, Model::Corrected(Corrections::ALL)).unwrap();
+        let mut kin = beat(1.1, 0.5);
+        kin.pitch = Signal {
+            mean: 0.02,
+            cos: [0.01, 0.0],
+            sin: [-0.015, 0.002],
+        };
+        kin.heave_rate = Signal {
+            mean: 0.0,
+            cos: [0.03, 0.0],
+            sin: [0.01, 0.0],
+        };
+        for c in [Corrections::ALL, Corrections::STRIP_LAG, only(true, false)] {
+            let s = Setup::new(&wing, kin.omega, c);
+            let w = s.weight(&kin.flap_angle);
+            let (m, cycle) = (
+                s.means_weighted(&wing, &kin, &w),
+                s.analyse_weighted(&wing, &kin, &w),
+            );
+            assert_eq!(
+                [
+                    m.lift,
+                    m.thrust,
+                    m.power,
+                    m.induced_drag,
+                    m.max_section_lift
+                ],
+                [
+                    cycle.mean.lift,
+                    cycle.mean.thrust,
+                    cycle.mean.power,
+                    cycle.mean.induced_drag,
+                    cycle.max_section_lift
+                ],
+                "{c:?}"
+            );
         }
     }
 

@@ -46,7 +46,7 @@ pub mod tethered;
 mod wake_functions;
 
 pub use complex::Complex;
-pub use cycle::{analyse_corrected, Setup};
+pub use cycle::{analyse_corrected, CycleMeans, Setup};
 
 use crate::error::Error;
 use crate::lifting_line::Wing;

@@ -200,6 +200,7 @@ impl Flight {
         jac: Option<solve::Jacobian<2>>,
     ) -> Option<(f64, f64, wingbeat::Cycle, solve::Jacobian<2>)> {
         let last = std::cell::RefCell::new(None);
+        let system = self.fixed_response(omega);
         let residual = |[a, phi]: [f64; 2]| {
             let in_range = phi > 0.0
                 && phi <= wingbeat::FLAP_AMPLITUDE_MAX
@@ -207,7 +208,7 @@ impl Flight {
             if !in_range {
                 return None;
             }
-            let kin = self.flown(omega, a, phi);
+            let kin = self.flown_using(omega, a, phi, system.as_ref());
             let c = setup.analyse_weighted(&self.wing, &kin, &setup.weight(&kin.flap_angle));
             let r = [c.mean.lift - lift, c.mean.thrust - thrust];
             *last.borrow_mut() = Some((a, phi, c));

@@ -260,18 +260,18 @@ impl<'a> AtSpeed<'a> {
                 } else {
                     f.mean_alpha0(f.requirements(self.v, x.g).0)
                 };
+                let system = f.fixed_response(self.omega);
                 let residual = |[g, a, phi]: [f64; 3]| {
                     if !(g_ok(g) && phi > 0.0 && phi <= FLAP_AMPLITUDE_MAX) {
                         return None;
                     }
                     checked_root_angle(a).ok()?;
                     let (lift, thrust) = f.requirements(self.v, g);
-                    let kin = f.flown(self.omega, a, phi);
-                    let c = setup.analyse_weighted(&f.wing, &kin, &setup.weight(&kin.flap_angle));
-                    let s =
-                        self.state_of(c.mean.thrust - thrust, c.mean.power, c.max_section_lift)?;
+                    let kin = f.flown_using(self.omega, a, phi, system.as_ref());
+                    let m = setup.means_weighted(&f.wing, &kin, &setup.weight(&kin.flap_angle));
+                    let s = self.state_of(m.thrust - thrust, m.power, m.max_section_lift)?;
                     last.set(Some(s));
-                    Some([c.mean.lift - lift, s.thrust, s.limit(limit)])
+                    Some([m.lift - lift, s.thrust, s.limit(limit)])
                 };
                 let jac = match jac {
                     Some(Jac::Free(j)) => Some(j),

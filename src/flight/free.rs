@@ -218,6 +218,43 @@ mod tests {
     use crate::flight::{Bird, Mode, Stroke};
 
     #[test]
+    fn a_fixed_response_serves_every_root_angle_and_amplitude() {
+        // `Flight::fixed_response`, built once at ω, must give the flown
+        // kinematics that the system built about each wingbeat's own mean
+        // gives, at other root angles and amplitudes: to rounding (1e-15
+        // of the largest entry), and only where the response is fixed (with
+        // a sweep there is no fixed system).
+        // The root aft of the centre of mass, so that the body pitches too.
+        let bird = Bird {
+            root_aft_m: 0.01,
+            ..pigeon()
+        };
+        let f = Flight::new(bird, stroke(0.5), 1.225, Mode::Free).unwrap();
+        let omega = 1.3;
+        let system = f.fixed_response(omega).expect("no sweep, root level");
+        for (a, phi) in [(0.0, 0.3), (0.12, 0.8), (-0.05, 1.4)] {
+            let (x, y) = (
+                f.flown(omega, a, phi),
+                f.flown_using(omega, a, phi, Some(&system)),
+            );
+            for (s, t) in [(x.pitch, y.pitch), (x.heave_rate, y.heave_rate)] {
+                let diff = [s.mean - t.mean, s.cos[0] - t.cos[0], s.sin[0] - t.sin[0]];
+                let size = s.cos[0].abs().max(s.sin[0].abs());
+                assert!(size > 1e-4, "no response to check: {s:?}");
+                assert!(diff.iter().all(|d| d.abs() <= 1e-15 * size), "{diff:?}");
+            }
+        }
+        let swept = Stroke {
+            sweep_amplitude: 0.1,
+            ..stroke(0.5)
+        };
+        let g = Flight::new(bird, swept, 1.225, Mode::Free).unwrap();
+        assert!(g.fixed_response(omega).is_none());
+        let tethered = Flight::new(pigeon(), stroke(0.5), 1.225, Mode::Tethered).unwrap();
+        assert!(tethered.fixed_response(omega).is_none());
+    }
+
+    #[test]
     fn frozen_cycle_is_exact_without_sweep_or_a_raised_root() {
         // Frozen at one mean α0 and evaluated at another, against the cycle
         // built there: the same to round-off where the response does not

@@ -308,10 +308,37 @@ impl Flight {
     /// The kinematics of the wingbeat of amplitude Φ as flown: in free
     /// flight with the body's response.
     fn flown(&self, omega: f64, alpha0: f64, phi: f64) -> crate::wingbeat::Kinematics {
+        self.flown_using(omega, alpha0, phi, None)
+    }
+
+    /// The body's response system at frequency ω [-] where it is the same
+    /// at every mean root angle and flap amplitude (free flight with
+    /// [`Flight::response_is_fixed`]: the mean load vector enters it only
+    /// through ᾱ_g0, and then not), built once to share between the flown
+    /// kinematics at ω; None otherwise.
+    fn fixed_response(&self, omega: f64) -> Option<crate::free_flight::BodyResponse> {
+        (self.mode == Mode::Free && self.response_is_fixed() && omega > 0.0).then(|| {
+            let u = self.wingbeat(omega, 0.0, 0.0).kinematics().load_signals();
+            let mean = std::array::from_fn(|i| u[i].mean);
+            crate::free_flight::BodyResponse::new(&self.wing, &self.body(), omega, &mean)
+        })
+    }
+
+    /// [`Flight::flown`] with the body's system of
+    /// [`Flight::fixed_response`] at ω (None: built for this wingbeat).
+    fn flown_using(
+        &self,
+        omega: f64,
+        alpha0: f64,
+        phi: f64,
+        system: Option<&crate::free_flight::BodyResponse>,
+    ) -> crate::wingbeat::Kinematics {
         let kin = self.wingbeat(omega, alpha0, phi).kinematics();
         match self.mode {
             Mode::Tethered => kin,
-            Mode::Free => crate::free_flight::respond(&self.wing, &self.body(), &kin).1,
+            Mode::Free => {
+                crate::free_flight::respond_using(&self.wing, &self.body(), &kin, system).1
+            }
         }
     }
 
