@@ -10,8 +10,19 @@
 /// which stays in the bracket and converges superlinearly. Stops when the
 /// bracket is below `tol` relative to max(|a|, |b|, 1e-300), or when f
 /// vanishes.
-pub fn root(mut f: impl FnMut(f64) -> f64, mut a: f64, mut b: f64, tol: f64) -> Option<f64> {
-    let (mut fa, mut fb) = (f(a), f(b));
+pub fn root(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, tol: f64) -> Option<f64> {
+    let (fa, fb) = (f(a), f(b));
+    root_from(f, (a, fa), (b, fb), tol)
+}
+
+/// [`root`] with f(a) = `fa` and f(b) = `fb` already known (the same
+/// steps, without evaluating the ends again).
+pub fn root_from(
+    mut f: impl FnMut(f64) -> f64,
+    (mut a, mut fa): (f64, f64),
+    (mut b, mut fb): (f64, f64),
+    tol: f64,
+) -> Option<f64> {
     if !(fa.is_finite() && fb.is_finite()) {
         return None;
     }
@@ -397,6 +408,23 @@ mod tests {
             1e-10,
         );
         assert!((edge - 1.0).abs() < 1e-9, "{edge}");
+    }
+
+    #[test]
+    fn a_root_from_known_ends_is_the_same_root_for_two_fewer_calls() {
+        // `root_from` takes the ends' values as given: the same iterates as
+        // `root` (the same root, bit for bit) with two evaluations fewer.
+        let calls = std::cell::Cell::new(0);
+        let f = |x: f64| {
+            calls.set(calls.get() + 1);
+            x.exp() - 3.0 + 0.2 * x * x
+        };
+        let r = root(f, 0.0, 2.0, 1e-13).unwrap();
+        let n = calls.replace(0);
+        let s = root_from(f, (0.0, -2.0), (2.0, f(2.0)), 1e-13).unwrap();
+        assert_eq!(r, s);
+        assert_eq!(calls.get(), n - 1, "{n} calls by root");
+        assert!((r.exp() - 3.0 + 0.2 * r * r).abs() < 1e-12);
     }
 
     #[test]

@@ -120,7 +120,8 @@ pub(super) fn root_near(
     width: f64,
     lo: f64,
 ) -> Option<f64> {
-    let above = excess(g) <= 0.0;
+    let fg = excess(g);
+    let above = fg <= 0.0;
     let mut width = width;
     for _ in 0..6 {
         let other = if above {
@@ -128,9 +129,14 @@ pub(super) fn root_near(
         } else {
             (g - width).max(lo)
         };
-        if (excess(other) > 0.0) == above {
-            let (a, b) = if above { (g, other) } else { (other, g) };
-            return solve::root(excess, a, b, ANGLE_TOL);
+        let f_other = excess(other);
+        if (f_other > 0.0) == above {
+            let (a, b) = if above {
+                ((g, fg), (other, f_other))
+            } else {
+                ((other, f_other), (g, fg))
+            };
+            return solve::root_from(excess, a, b, ANGLE_TOL);
         }
         if other == GAMMA_MAX || other == lo {
             return None;
