@@ -279,7 +279,7 @@ impl Flight {
         }
         if self.mode == Mode::Free && self.model.is_quadratic() {
             return self
-                .climb_free_frozen(v, g0, g_t)
+                .climb_free_frozen(v, g0, g_t, &mut start.free_offset)
                 .or_else(|| self.climb_general_at(v, at));
         }
         // The corrected model: (γ, Φ) solved together from the last speed's
@@ -314,7 +314,13 @@ impl Flight {
     /// The response depends on α0 only weakly, so two or three rounds do;
     /// at the fixed point the frozen excess is the free trim's. None if a
     /// round finds no root (the caller searches the whole range then).
-    fn climb_free_frozen(&self, v: f64, g0: f64, g_t: f64) -> Option<Climb> {
+    ///
+    /// Along a grid the first round starts from γ_t plus the free angle's
+    /// offset from it extrapolated from the last three speeds (`offset`,
+    /// updated), with a bracket a thousandth of the offset's last change
+    /// (widened eightfold as needed): a root of the same excess in fewer
+    /// evaluations; from γ_t where that finds none.
+    fn climb_free_frozen(&self, v: f64, g0: f64, g_t: f64, offset: &mut Track) -> Option<Climb> {
         let lo = g0 + 1e-12 * (1.0 + g0.abs());
         let omega = self.omega(v);
         let pa = self.bird.power_available_w.max(1e-12);
@@ -323,7 +329,13 @@ impl Flight {
         // With the response independent of the mean α0 the frozen cycle is
         // exact at every angle and one round is the answer.
         let exact = self.response_is_fixed();
-        let (mut g, mut width) = (g_t, 1e-4 + 1e-3 * g_t.abs());
+        let cold = (g_t, 1e-4 + 1e-3 * g_t.abs());
+        let warm = offset.predict(v).map(|d| {
+            let moved = offset.last.map_or(0.0, |(_, last)| (d - last).abs());
+            (g_t + d, (1e-3 * moved).max(1e-10 * (1.0 + g_t.abs())))
+        });
+        let (mut g, mut width) = warm.unwrap_or(cold);
+        let mut first = true;
         for _ in 0..8 {
             let (lift, _) = self.requirements(v, g);
             let frozen = Frozen::new(self, &FreeCycle::new(self, omega, self.mean_alpha0(lift)));
@@ -336,10 +348,19 @@ impl Flight {
                 let cl = frozen.max_section_lift(self, a0, phi);
                 Ok(((power - pa) / pa, cl / cmax - 1.0))
             };
-            let next = root_near(|x| excess_of(excesses(x), g0, x), g, width, lo)?;
+            let excess = |x| excess_of(excesses(x), g0, x);
+            let found = root_near(excess, g, width, lo);
+            // A first round from the extrapolated offset that finds no root
+            // starts again from γ_t.
+            let next = match found {
+                None if first && warm.is_some() => root_near(excess, cold.0, cold.1, lo)?,
+                other => other?,
+            };
+            first = false;
             let change = (next - g).abs();
             g = next;
             if exact || change <= 1e-10 * g.abs().max(1e-3) {
+                offset.push(v, g - g_t);
                 return Some(self.classify_from(v, g, excesses(g).ok()));
             }
             width = (4.0 * change).max(1e-12 * (1.0 + g.abs()));
@@ -357,6 +378,9 @@ pub(super) struct ClimbStart {
     limits: [Track; 4],
     /// The corrected model's last solution (`corrected_climb`).
     corrected: CorrectedStart,
+    /// The paper's free climb angles' offsets from the tethered ones [rad]
+    /// (`Flight::climb_free_frozen`).
+    free_offset: Track,
 }
 
 /// The last three (speed [m/s], root) of one solve along a grid: a root
@@ -560,9 +584,20 @@ mod tests {
         // Along a grid each solve starts from the last one's roots; both
         // converge on the same roots, to the solver's 1e-11 in the angle
         // (so 1e-10 m/s in the rate is generous), with the same limit,
-        // also across a speed where the binding limit changes.
-        for mode in [Mode::Tethered, Mode::Free] {
-            let f = Flight::new(pigeon(), stroke(0.5), 1.225, mode).unwrap();
+        // also across a speed where the binding limit changes. In free
+        // flight with a sweep too, where the free climb iterates its frozen
+        // cycle (the response then depends on the mean α0).
+        let swept = Stroke {
+            sweep_amplitude: 0.1,
+            sweep_phase: 0.6,
+            ..stroke(0.5)
+        };
+        for (mode, s) in [
+            (Mode::Tethered, stroke(0.5)),
+            (Mode::Free, stroke(0.5)),
+            (Mode::Free, swept),
+        ] {
+            let f = Flight::new(pigeon(), s, 1.225, mode).unwrap();
             let speeds: Vec<f64> = (0..300).map(|k| 2.0 + 0.08 * k as f64).collect();
             let warm = f.climbs(&speeds);
             let mut limits = std::collections::BTreeSet::new();
