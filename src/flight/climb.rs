@@ -230,22 +230,26 @@ impl Flight {
         shared: Option<&AtSpeed>,
     ) -> Option<Climb> {
         let Some(tethered) = self.climb_tethered(v, start) else {
+            // Where the closed form's glide stalls there is no climb. In
+            // the paper's model (free flight here) the glide is the closed
+            // form's: the wings do not flap, so the body does not move.
             // The corrected glide needs a larger root angle than the closed
             // form's (the third-order angle terms and the flap's tilt take
             // lift): where the closed form's glide stalls by a margin, the
-            // corrected one stalls too, and there is no climb (tested
-            // against the search). The closed form's glide at v is the one
-            // `climb_tethered` has just solved (unless it hit the dive
-            // limit or there is no thrust).
+            // corrected one stalls too. Both tested against the search. The
+            // closed form's glide at v is the one `climb_tethered` has just
+            // solved (unless it hit the dive limit or there is no thrust).
             let glide = start
                 .glide
                 .last
                 .filter(|&(u, x)| u == v && x > -GAMMA_MAX.sin())
                 .map(|(_, x)| x.asin());
-            let corrected = !self.model.is_quadratic();
-            if corrected
-                && glide.is_some_and(|g| self.glide_stall_excess(v, g) > GLIDE_STALL_MARGIN)
-            {
+            let margin = if self.model.is_quadratic() {
+                0.0
+            } else {
+                GLIDE_STALL_MARGIN
+            };
+            if glide.is_some_and(|g| self.glide_stall_excess(v, g) > margin) {
                 return None;
             }
             return match shared {
