@@ -30,6 +30,19 @@ impl Flight {
         let at = |phi: f64| {
             let amp = ev.amplitude(phi);
             let a = ev.root_angle_with(lift, guess.get(), &amp);
+            if a.is_nan() {
+                // No root angle gives the lift at this Φ: no means either
+                // (NaN, as the means at a NaN angle would be), and the next
+                // root angle from the caller's start.
+                let nan = f64::NAN;
+                let m = corrections::tethered::Means {
+                    lift: nan,
+                    thrust: nan,
+                    power: nan,
+                    glide_thrust: nan,
+                };
+                return (a, m, nan);
+            }
             guess.set(a);
             let m = ev.means_with(a, &amp);
             (a, m, m.thrust - thrust)
