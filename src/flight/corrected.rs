@@ -101,7 +101,9 @@ impl Flight {
         // The fit through Φ = 0 and ±1 rad is only approximate for the
         // corrected model (its thrust is not quadratic in Φ): where it has
         // no root, the bracket decides from the thrust itself (a Φ whose
-        // lift no root angle reaches ends it: no trim).
+        // lift no root angle reaches ends it: no trim), grown from the
+        // quasi-steady amplitude (the corrections raise Φ; a root below it,
+        // as the body's response can make, is bracketed by the first step).
         let Ok(phi) = fitted else {
             let excess = |phi: f64| {
                 let (a, c) = at(phi);
@@ -111,7 +113,8 @@ impl Flight {
                     c.mean.thrust - thrust
                 }
             };
-            let phi = bracketed_amplitude(excess, FIT_FAILED_START)?;
+            let from = quasi_steady.map_or(FIT_FAILED_START, |p| p.max(FIT_FAILED_START));
+            let phi = bracketed_amplitude(excess, from)?;
             let (a, c) = at(phi);
             return Ok((a, phi, c));
         };
@@ -360,8 +363,9 @@ impl Flight {
     }
 }
 
-/// Where the bracket of [`Flight::trim_general`] starts when the quadratic
-/// fit has no root [rad].
+/// Where the bracket of [`Flight::trim_general`] starts at the least when
+/// the quadratic fit has no root [rad] (from the quasi-steady amplitude
+/// where that is larger).
 const FIT_FAILED_START: f64 = 0.1;
 
 /// Broyden steps of the corrected free trim at most.
