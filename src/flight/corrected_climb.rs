@@ -186,10 +186,10 @@ impl<'a> AtSpeed<'a> {
                 (m.thrust, m.power, cl)
             }
             None => {
-                let (a, c) = f.free_at(self.omega, start, lift, phi, self.setup.as_ref());
+                let (a, m) = f.free_means_at(self.omega, start, lift, phi, self.setup.as_ref()?);
                 checked_root_angle(a).ok()?;
                 self.guess.set(a);
-                (c.mean.thrust, c.mean.power, c.max_section_lift)
+                (m.thrust, m.power, m.max_section_lift)
             }
         };
         self.state_of(mean_thrust - thrust, power, cl)
@@ -232,10 +232,12 @@ impl<'a> AtSpeed<'a> {
                 if let Err(super::NoTrim::Amplitude(_)) = quasi_steady {
                     return false;
                 }
-                let setup = self.setup.as_ref();
-                let (_, c) = f.free_at(self.omega, alpha0, lift, 0.0, setup);
-                c.mean.thrust < thrust
-                    || f.fitted_amplitude(self.omega, alpha0, thrust, setup)
+                let Some(setup) = self.setup.as_ref() else {
+                    return false;
+                };
+                let (_, m) = f.free_means_at(self.omega, alpha0, lift, 0.0, setup);
+                m.thrust < thrust
+                    || f.fitted_amplitude(self.omega, alpha0, thrust, Some(setup))
                         .is_ok()
             }
         }
