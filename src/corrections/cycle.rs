@@ -89,8 +89,8 @@ impl Setup {
 
     /// The mean lift, thrust and power of [`Setup::analyse_weighted`] and
     /// its largest section lift (the same numbers), without the rest of
-    /// the cycle (moments, side force, efficiencies): what a climb's
-    /// residual needs.
+    /// the cycle (moments, side force, efficiencies): what the free climbs'
+    /// residuals and the free trims' brackets need.
     pub fn means_weighted(&self, wing: &Wing, kin: &Kinematics, w: &WeightForm) -> CycleMeans {
         let u = kin.load_signals();
         let g = wingbeat::gram(&u);
@@ -251,7 +251,7 @@ mod tests {
 
     #[test]
     fn means_alone_are_the_cycle_analysis_means() {
-        // `Setup::means_weighted` (a climb's residual) and the whole cycle
+        // `Setup::means_weighted` (the climbs' residuals) and the whole cycle
         // analysis must give the same lift, thrust, power, induced drag and
         // largest section lift: bit for bit, on a wingbeat with a sweep, a
         // body pitch and a heave (as free flight has them).
