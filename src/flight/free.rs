@@ -64,43 +64,45 @@ impl FreeCycle {
         .kinematics()
         .load_signals();
         let base_f: [C; var::LEN] = std::array::from_fn(|i| C::of(&unit_flap[i]));
-        // Without a sweep the wingbeat at Φ = 0 has no harmonics, and its
-        // mean is the unit flap's (the flap's harmonics have no mean): the
-        // same numbers as the general case below, without its kinematics.
-        if flap.sweep_amplitude == 0.0 {
-            let mean: LoadVector = std::array::from_fn(|i| unit_flap[i].mean);
-            let rest = [C::default(); var::LEN];
-            if omega <= 0.0 {
-                return FreeCycle {
-                    mean,
-                    per_flap: base_f,
-                    rest,
-                };
-            }
-            let body = BodyResponse::new(&f.wing, &f.body(), omega, &mean);
-            let [rf] = body.to([&base_f]);
-            return FreeCycle {
-                mean,
-                per_flap: body.with_response(&base_f, rf),
-                rest,
-            };
-        }
-        let sweep = f.wingbeat(omega, alpha0, 0.0).kinematics().load_signals();
-        let mean: LoadVector = std::array::from_fn(|i| sweep[i].mean);
-        let base_s: [C; var::LEN] = std::array::from_fn(|i| C::of(&sweep[i]));
+        // The mean and the sweep's forcing from the wingbeat at Φ = 0;
+        // without a sweep it has no harmonics and its mean is the unit
+        // flap's (the flap's harmonics have no mean): the same numbers,
+        // without its kinematics.
+        let (mean, base_s): (LoadVector, Option<[C; var::LEN]>) = if flap.sweep_amplitude == 0.0 {
+            (std::array::from_fn(|i| unit_flap[i].mean), None)
+        } else {
+            let sweep = f.wingbeat(omega, alpha0, 0.0).kinematics().load_signals();
+            (
+                std::array::from_fn(|i| sweep[i].mean),
+                Some(std::array::from_fn(|i| C::of(&sweep[i]))),
+            )
+        };
+        let zero = [C::default(); var::LEN];
         if omega <= 0.0 {
             return FreeCycle {
                 mean,
                 per_flap: base_f,
-                rest: base_s,
+                rest: base_s.unwrap_or(zero),
             };
         }
         let body = BodyResponse::new(&f.wing, &f.body(), omega, &mean);
-        let [rf, rs] = body.to([&base_f, &base_s]);
+        let (per_flap, rest) = match base_s {
+            None => {
+                let [rf] = body.to([&base_f]);
+                (body.with_response(&base_f, rf), zero)
+            }
+            Some(base_s) => {
+                let [rf, rs] = body.to([&base_f, &base_s]);
+                (
+                    body.with_response(&base_f, rf),
+                    body.with_response(&base_s, rs),
+                )
+            }
+        };
         FreeCycle {
             mean,
-            per_flap: body.with_response(&base_f, rf),
-            rest: body.with_response(&base_s, rs),
+            per_flap,
+            rest,
         }
     }
 
