@@ -8,6 +8,16 @@ use crate::wingbeat;
 /// The factor by which [`bracketed_amplitude`] grows its bracket [-].
 pub(super) const BRACKET_GROWTH: f64 = 1.5;
 
+/// The relative tolerance in Φ of the first search for the largest excess
+/// on a hump of ⟨T⟩(Φ) [-].
+const HUMP_COARSE: f64 = 1e-3;
+
+/// How close to zero, relative to the excess at Φ = 0 (about the thrust
+/// needed), that search's largest excess must come for a finer search
+/// [-]: a thousand times the first search's error in it (see
+/// [`bracketed_amplitude`]).
+const HUMP_MARGIN: f64 = 1e-3;
+
 /// The flap amplitude where the thrust excess (thrust minus thrust needed,
 /// increasing with Φ) vanishes, by a bracket and the Illinois method: no
 /// flapping must give too little thrust (else the descent is steeper than
@@ -17,9 +27,10 @@ pub(super) const BRACKET_GROWTH: f64 = 1.5;
 /// falls from one step to the next, ⟨T⟩(Φ) has passed a maximum between
 /// them (a hump: it rose to the step before), and the thrust may suffice
 /// only in a window narrower than a step around it (next to a fold of the
-/// trims): the maximum is found (Brent's method, to 1e-6 in Φ, where the
-/// excess is stationary) and, if the thrust suffices there, the root is
-/// bracketed below it.
+/// trims): the maximum is found (Brent's method, to 1e-3 in Φ where the
+/// excess is stationary, and to 1e-6 where that leaves the maximum within
+/// 1e-3 of the need below zero) and, if the thrust suffices there, the
+/// root is bracketed below it.
 pub(super) fn bracketed_amplitude(
     mut excess: impl FnMut(f64) -> f64,
     start: f64,
@@ -43,16 +54,29 @@ pub(super) fn bracketed_amplitude(
         }
         let hump = lo.0 > 0.0 && lo.1 > before.1 && lo.1 > f;
         if hump {
-            let mut neg = |p: f64| {
-                let e = excess(p);
-                if e.is_nan() {
-                    f64::INFINITY
-                } else {
-                    -e
-                }
+            // The largest excess on the hump: first to HUMP_COARSE in Φ,
+            // which fixes it to about ½f''·(10⁻³Φ)², some 10⁻⁶ of the
+            // need; to 10⁻⁶ only where that is within HUMP_MARGIN of the
+            // need of a positive excess. Brent's minimiser returns the best
+            // point it evaluated, whose excess `best` keeps.
+            let mut best = f64::NEG_INFINITY;
+            let mut top_of = |tol: f64, best: &mut f64| {
+                let mut neg = |p: f64| {
+                    let e = excess(p);
+                    if e.is_nan() {
+                        f64::INFINITY
+                    } else {
+                        *best = best.max(e);
+                        -e
+                    }
+                };
+                solve::minimise(&mut neg, before.0, hi, tol)
             };
-            let top = solve::minimise(&mut neg, before.0, hi, 1e-6);
-            if -neg(top) >= 0.0 {
+            let mut top = top_of(HUMP_COARSE, &mut best);
+            if best < 0.0 && best >= -HUMP_MARGIN * f0.abs() {
+                top = top_of(1e-6, &mut best);
+            }
+            if best >= 0.0 {
                 let left = if top > lo.0 { lo.0 } else { before.0 };
                 return solve::root(excess, left, top, 1e-13).ok_or(NoTrim::Lift);
             }
@@ -92,6 +116,13 @@ mod tests {
         let window = |p: f64| 0.0025 - (p - 0.7) * (p - 0.7);
         let phi = bracketed_amplitude(window, 0.4).unwrap();
         assert!((phi - 0.65).abs() < 1e-12, "{phi}");
+        // A flat-topped window 2e-4 wide at 0.7 (a quartic, on which the
+        // minimiser's parabolas converge only linearly), narrower than the
+        // first search's tolerance there (7e-4): found by the finer
+        // search, its smaller end 0.7 − 1e-4 (to the root's tolerance).
+        let narrow = |p: f64| 1e-16 - (p - 0.7).powi(4);
+        let phi = bracketed_amplitude(narrow, 0.4).unwrap();
+        assert!((phi - (0.7 - 1e-4)).abs() < 1e-10, "{phi}");
         // A maximum short of the need, and nothing after it up to π: no
         // trim.
         let short = |p: f64| -0.01 - (p - 0.7) * (p - 0.7);
