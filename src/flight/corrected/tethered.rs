@@ -49,19 +49,21 @@ impl Flight {
         };
         // The secant on Φ² (the thrust excess is linear in Φ² but for the
         // corrections' terms of higher order, so a few steps) from (x0, f0)
-        // and x1; None if it leaves [0, π²] or stalls. Steps in Φ² below
-        // 2e-13·Φ² are steps in Φ below 1e-13·Φ. With the root, the slope
-        // of the last secant.
+        // and x1; None if it leaves [0, π²], stalls, or meets a secant
+        // along which the thrust does not rise (past a largest thrust, where
+        // the bracket decides). Steps in Φ² below 2e-13·Φ² are steps in Φ
+        // below 1e-13·Φ. With the root, the slope of the last secant.
         let secant = |(mut x0, mut f0): (f64, f64), mut x1: f64| {
             for _ in 0..SECANT_STEPS {
                 let phi = x1.sqrt();
                 let (a, m, f1) = at(phi);
                 let step = solve::secant_step((x0, f0), (x1, f1));
-                if !step.is_finite() {
+                let slope = (f1 - f0) / (x1 - x0);
+                if !(step.is_finite() && slope > 0.0) {
                     return None;
                 }
                 if step.abs() <= 2e-13 * x1.max(1e-6) {
-                    return Some((a, phi, m, (f1 - f0) / (x1 - x0)));
+                    return Some((a, phi, m, slope));
                 }
                 (x0, f0) = (x1, f1);
                 x1 += step;
@@ -79,7 +81,7 @@ impl Flight {
             if let Some(w) = warm {
                 let mut ratio = last.map_or_else(Default::default, |(r, _)| r);
                 ratio.push(v, phi / p0);
-                *w = (slope > 0.0).then_some(TrimStart::Tethered {
+                *w = Some(TrimStart::Tethered {
                     ratio,
                     slope: slope / (omega * omega),
                 });
@@ -87,14 +89,15 @@ impl Flight {
         };
         // Along a grid: from the last trims' ratio to the quasi-steady
         // amplitude, extrapolated, the first step by the last slope; kept
-        // where Φ moved by at most WARM_STEP from that prediction and the
-        // thrust rises there (the same trim continued, not another root).
+        // where Φ moved by at most WARM_STEP from that prediction (the
+        // secant's thrust rises, so this is the same trim continued, not
+        // another root).
         if let Some((Some(ratio), slope)) = last.map(|(r, s)| (r.predict(v), s)) {
             let x0 = (ratio * p0).powi(2);
             let (_, _, f0) = at(x0.sqrt());
             let x1 = x0 - f0 / (slope * omega * omega);
             let found = secant((x0, f0), x1)
-                .filter(|&(_, phi, _, s)| (phi / (ratio * p0) - 1.0).abs() <= WARM_STEP && s > 0.0);
+                .filter(|&(_, phi, _, _)| (phi / (ratio * p0) - 1.0).abs() <= WARM_STEP);
             if let Some((a, phi, m, s)) = found {
                 if checked_root_angle(a).is_ok() {
                     keep(warm, phi, s);
