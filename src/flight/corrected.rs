@@ -149,8 +149,8 @@ impl Flight {
         // Secant on Φ from the quadratic fit's root (the thrust residual is
         // smooth and monotonic there); converged when the step is below
         // 1e-12·Φ, on a root where the thrust rises with Φ. Where it does
-        // not converge (or leaves [0, π], or finds a root where the thrust
-        // falls), a bracket and the Illinois method, as in the tethered
+        // not converge (or leaves [0, π], or meets a secant along which the
+        // thrust falls), a bracket and the Illinois method, as in the tethered
         // corrected trim: a trim that was not solved is never returned.
         let (mut p0, mut p1) = (phi, phi * (1.0 + 1e-3) + 1e-9);
         let (_, c) = at(p0);
@@ -159,17 +159,19 @@ impl Flight {
             let (a, c) = at(p1);
             let f1 = c.mean.thrust - thrust;
             let step = solve::secant_step((p0, f0), (p1, f1));
-            if !step.is_finite() {
+            // A secant along which the thrust does not rise is past a
+            // largest thrust: the bracket decides.
+            let rises = (f1 - f0) / (p1 - p0) > 0.0;
+            if !(step.is_finite() && rises) {
                 break;
             }
-            let rises = (f1 - f0) / (p1 - p0) > 0.0;
             (p0, f0) = (p1, f1);
             p1 += step;
             if !(0.0..=wingbeat::FLAP_AMPLITUDE_MAX).contains(&p1) {
                 break;
             }
             if step.abs() <= 1e-12 * p1.max(1e-3) {
-                if rises && near(p0) {
+                if near(p0) {
                     return Ok((a, p0, c));
                 }
                 break;
