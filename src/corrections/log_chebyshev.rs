@@ -63,8 +63,11 @@ pub(super) fn worst_upper(a: &Matrix, b: &Matrix) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// The E entries at x ∈ [min, max] (x clamped into it), by Clenshaw's
-/// recurrence on x's piece.
+/// The E entries at x ∈ [min, max] (x clamped into it): on x's piece, the
+/// Chebyshev polynomials T_j(t) by their recurrence (bounded by 1 on
+/// [−1, 1], so as stable as Clenshaw's sum), then each row of
+/// coefficients added with its T_j (the entries side by side, which
+/// vectorises).
 pub(super) fn eval<const P: usize, const T: usize, const E: usize>(
     x: f64,
     (min, max): (f64, f64),
@@ -74,16 +77,15 @@ pub(super) fn eval<const P: usize, const T: usize, const E: usize>(
     let u = ((x.ln() - s0) / (s1 - s0) * P as f64).clamp(0.0, P as f64);
     let p = (u.floor() as usize).min(P - 1);
     let t = 2.0 * (u - p as f64) - 1.0;
-    let c = &c[p];
-    let (mut b1, mut b2) = ([0.0; E], [0.0; E]);
-    for cj in c.iter().skip(1).rev() {
-        for e in 0..E {
-            let b = 2.0 * t * b1[e] - b2[e] + cj[e];
-            b2[e] = b1[e];
-            b1[e] = b;
+    let mut out = c[p][0].map(|v| 0.5 * v);
+    let (mut before, mut tj) = (1.0, t);
+    for cj in c[p].iter().skip(1) {
+        for (o, v) in out.iter_mut().zip(cj) {
+            *o += tj * v;
         }
+        (before, tj) = (tj, 2.0 * t * tj - before);
     }
-    std::array::from_fn(|e| t * b1[e] - b2[e] + 0.5 * c[0][e])
+    out
 }
 
 /// The coefficients of `f` on [min, max] from its values at each piece's
