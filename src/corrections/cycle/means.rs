@@ -180,29 +180,55 @@ impl Core {
     }
 
     /// The mean lift [ρSv²] of the mode drives `drive`: (A/2)·π·⟨a_1·w⟩
-    /// (linear in the drives).
+    /// (linear in the drives), by [`Core::lift_covector`].
     pub(in crate::corrections) fn lift_of_drives(
         &self,
         drive: &[Signal; LAGGED_MODES],
         w: &WeightForm,
     ) -> f64 {
-        self.half_a * PI * w.mean(&self.response_first(drive))
+        lift_by_covector(&self.lift_covector(w), drive)
     }
 
-    /// The first mode's a_1 of [`Core::response`] alone (the same numbers).
-    fn response_first(&self, drive: &[Signal; LAGGED_MODES]) -> Signal {
-        let mut a = drive[0].combine(self.modes[0].0, &drive[0], 0.0);
+    /// The mean lift (A/2)·π·⟨a_1·w⟩ as a linear form over the drives'
+    /// coefficients, L_m per mode m: lift = Σ_m Σ_p L_m,p·d_m,p (p over
+    /// the mean and the cosine and sine of each harmonic). a_1 is A_1·d_1
+    /// in the mean (and in the harmonics without the shed wake); with it,
+    /// harmonic j of a_1 is Σ_n K_j,1n·(c_n − i·s_n) as cos − i·sin, so
+    /// with K = κ_r + i·κ_i and ⟨·w⟩'s weights W_c, W_s of that harmonic,
+    /// W_c·a_c + W_s·a_s = Σ_n c_n·(W_c·κ_r − W_s·κ_i) + s_n·(W_c·κ_i +
+    /// W_s·κ_r). One form serves every set of drives at one weight (the
+    /// lift's cubic needs four).
+    fn lift_covector(&self, w: &WeightForm) -> [Signal; LAGGED_MODES] {
+        let h = self.half_a * PI;
+        // ⟨b_p·w⟩ for each basis signal b_p.
+        let unit = |p: usize| {
+            let mut b = Signal::default();
+            match p {
+                0 => b.mean = 1.0,
+                p if p % 2 == 1 => b.cos[p / 2] = 1.0,
+                p => b.sin[p / 2 - 1] = 1.0,
+            }
+            w.mean(&b)
+        };
+        let weight = Signal {
+            mean: unit(0),
+            cos: [unit(1), unit(3)],
+            sin: [unit(2), unit(4)],
+        };
+        let mut l = [Signal::default(); LAGGED_MODES];
+        let a1 = self.modes[0].0;
+        l[0] = weight.combine(h * a1, &weight, 0.0);
         if let Some(k) = &self.lag {
-            for (j, kj) in k.iter().enumerate() {
-                let mut z = Complex::default();
-                for (n, d) in drive.iter().enumerate() {
-                    z = z + kj[0][n] * Complex::new(d.cos[j], -d.sin[j]);
+            for (n, ln) in l.iter_mut().enumerate() {
+                for (j, kj) in k.iter().enumerate() {
+                    let (kr, ki) = (kj[0][n].re, kj[0][n].im);
+                    let (wc, ws) = (weight.cos[j], weight.sin[j]);
+                    ln.cos[j] = h * (wc * kr - ws * ki);
+                    ln.sin[j] = h * (wc * ki + ws * kr);
                 }
-                a.cos[j] = z.re;
-                a.sin[j] = -z.im;
             }
         }
-        a
+        l
     }
 
     /// The mean lift [ρSv²] as the cubic ℓ0 + ℓ1·x + ℓ2·x² + ℓ3·x³ in a
@@ -284,9 +310,10 @@ impl Core {
         }
         // Without the angle terms the lift is linear in x.
         let powers = if twist.is_some() { 4 } else { 2 };
+        let form = self.lift_covector(w);
         let mut lift = [0.0; 4];
         for (l, d) in lift.iter_mut().zip(&drives).take(powers) {
-            *l = self.lift_of_drives(d, w);
+            *l = lift_by_covector(&form, d);
         }
         lift
     }
@@ -395,4 +422,17 @@ impl Core {
         self.pitch_rate
             .then(|| pitch_rate::terms(kin, 2.0 * self.half_a))
     }
+}
+
+/// Σ_m Σ_p L_m,p·d_m,p: the lift of [`Core::lift_covector`]'s form `l`
+/// for the drives `drive` [ρSv²].
+fn lift_by_covector(l: &[Signal; LAGGED_MODES], drive: &[Signal; LAGGED_MODES]) -> f64 {
+    l.iter()
+        .zip(drive)
+        .map(|(l, d)| {
+            l.mean * d.mean
+                + l.cos.iter().zip(&d.cos).map(|(a, b)| a * b).sum::<f64>()
+                + l.sin.iter().zip(&d.sin).map(|(a, b)| a * b).sum::<f64>()
+        })
+        .sum()
 }
