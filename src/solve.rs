@@ -221,8 +221,24 @@ pub fn minimise_on_values(
     }
     let lo = grid[k.saturating_sub(1)];
     let hi = grid[(k + 1).min(grid.len() - 1)];
-    let x = minimise(&mut f, lo, hi, tol);
-    Some(if f(x).is_finite() { x } else { grid[k] })
+    // The minimiser returns the best point it evaluated (the last of equal
+    // values, as it moves to a point no worse): its value is kept rather
+    // than evaluated again.
+    let mut seen = (f64::NAN, f64::INFINITY);
+    let x = minimise(
+        |v| {
+            let y = f(v);
+            if y <= seen.1 {
+                seen = (v, y);
+            }
+            y
+        },
+        lo,
+        hi,
+        tol,
+    );
+    let fx = if x == seen.0 { seen.1 } else { f(x) };
+    Some(if fx.is_finite() { x } else { grid[k] })
 }
 
 /// The secant step from the points (x0, f0) and (x1, f1) to the root of
@@ -425,6 +441,23 @@ mod tests {
         assert_eq!(r, s);
         assert_eq!(calls.get(), n - 1, "{n} calls by root");
         assert!((r.exp() - 3.0 + 0.2 * r * r).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_minimum_on_a_grid_is_not_evaluated_twice() {
+        // `minimise_on_values` keeps the value at the minimiser it returns
+        // (a point Brent's method evaluated): as many calls as `minimise`
+        // makes on the same bracket, and the same minimiser.
+        let (grid, calls) = ([0.5f64, 0.8, 1.1, 1.4], std::cell::Cell::new(0));
+        let f = |v: f64| {
+            calls.set(calls.get() + 1);
+            v.powi(3) + 1.0 / v
+        };
+        let values = grid.map(|v| v.powi(3) + 1.0 / v);
+        let m = minimise_on_values(&grid, &values, f, 1e-8).unwrap();
+        let n = calls.replace(0);
+        assert_eq!(m, minimise(f, 0.5, 1.1, 1e-8));
+        assert_eq!(calls.get(), n);
     }
 
     #[test]

@@ -163,19 +163,31 @@ impl Flight {
             |v| power(v, &mut search_r) / v,
             MINIMISER_TOL,
         );
+        // The climbs of the search, to take the best one's from (the
+        // minimiser returns a speed it evaluated).
+        let mut climbs: Vec<(f64, Climb)> = Vec::new();
         let mut neg_climb = |v: f64| {
-            self.climb_from(v, &mut start)
-                .map_or(f64::INFINITY, |c| -c.rate)
+            let c = self.climb_from(v, &mut start);
+            if let Some(c) = c {
+                climbs.push((v, c));
+            }
+            c.map_or(f64::INFINITY, |c| -c.rate)
         };
         // The best climb is often where two limits cross (stall below,
         // power above): a kink, which fixes the speed to the search's
         // tolerance, so it is searched to the limits' 1e-10.
         let best_climb = solve::minimise_on_values(&speeds, &scan, &mut neg_climb, SPEED_TOL)
             .and_then(|v| {
-                self.climb(v).map(|c| BestClimb {
-                    rate: c.rate,
-                    speed: v,
-                })
+                climbs
+                    .iter()
+                    .rev()
+                    .find(|(u, _)| *u == v)
+                    .map(|(_, c)| *c)
+                    .or_else(|| self.climb(v))
+                    .map(|c| BestClimb {
+                        rate: c.rate,
+                        speed: v,
+                    })
             });
         let (mut min_speed, mut max_speed) = (None, None);
         if let Some(BestClimb {
@@ -189,18 +201,22 @@ impl Flight {
                 let (below, above) = (RefCell::new(None), RefCell::new(None));
                 let margin_below = |v: f64| self.level_margin(v, &mut below.borrow_mut()).0;
                 let margin_above = |v: f64| self.level_margin(v, &mut above.borrow_mut()).0;
-                let limit_at = |v: f64| LimitedSpeed {
+                // Which limit binds at the speed found, by a trim started
+                // from that search's last ones (it closed in on the speed).
+                let limit_at = |v: f64, search: &RefCell<Option<TrimStart>>| LimitedSpeed {
                     value: v,
-                    limited_by: self.level_margin(v, &mut None).1,
+                    limited_by: self.level_margin(v, &mut search.borrow_mut()).1,
                 };
+                let below_at = |v: f64| limit_at(v, &below);
+                let above_at = |v: f64| limit_at(v, &above);
                 min_speed = Some(
                     match speeds
                         .iter()
                         .rposition(|&v| v < v_best && margin_below(v) < 0.0)
                     {
                         Some(i) => solve::root(margin_below, speeds[i], v_best, SPEED_TOL)
-                            .map_or(limit_at(v_best), limit_at),
-                        None => limit_at(speeds[0]),
+                            .map_or_else(|| below_at(v_best), below_at),
+                        None => below_at(speeds[0]),
                     },
                 );
                 max_speed = Some(
@@ -209,8 +225,8 @@ impl Flight {
                         .position(|&v| v > v_best && margin_above(v) < 0.0)
                     {
                         Some(j) => solve::root(margin_above, v_best, speeds[j], SPEED_TOL)
-                            .map_or(limit_at(v_best), limit_at),
-                        None => limit_at(speeds[SCAN_POINTS - 1]),
+                            .map_or_else(|| above_at(v_best), above_at),
+                        None => above_at(speeds[SCAN_POINTS - 1]),
                     },
                 );
             }
