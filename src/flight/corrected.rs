@@ -88,37 +88,31 @@ impl Flight {
             *w = None;
         }
         let fitted = self.fitted_amplitude(omega, alpha0, thrust, setup);
-        if self.model.is_quadratic() {
+        // A quadratic model has no set-up (`corrections::setup`), and the
+        // fit is its exact amplitude.
+        let Some(s) = setup else {
             let phi = fitted?;
-            return Ok((alpha0, phi, self.cycle_using(omega, alpha0, phi, setup)));
-        }
+            return Ok((alpha0, phi, self.cycle_using(omega, alpha0, phi, None)));
+        };
         // Each root-angle solve starts from the last one's root (the trims
-        // at neighbouring Φ are close).
+        // at neighbouring Φ are close), or from α0 where there was none.
         let start = std::cell::Cell::new(alpha0);
+        let next_start = |a: f64| start.set(if a.is_finite() { a } else { alpha0 });
         let at = |phi: f64| {
-            let (a, c) = self.free_at(omega, start.get(), lift, phi, setup);
-            start.set(if a.is_finite() { a } else { alpha0 });
+            let (a, c) = self.free_at(omega, start.get(), lift, phi, s);
+            next_start(a);
             (a, c)
         };
         // The brackets' thrust excess at Φ, from the corrected means alone
         // (the trim's whole cycle is analysed once, at the root): NaN where
         // no root angle gives the lift.
         let excess = |phi: f64| {
-            let (a, t) = match setup {
-                Some(s) => {
-                    let (a, m) = self.free_means_at(omega, start.get(), lift, phi, s);
-                    (a, m.thrust)
-                }
-                None => {
-                    let (a, c) = self.free_at(omega, start.get(), lift, phi, None);
-                    (a, c.mean.thrust)
-                }
-            };
-            start.set(if a.is_finite() { a } else { alpha0 });
+            let (a, m) = self.free_means_at(omega, start.get(), lift, phi, s);
+            next_start(a);
             if a.is_nan() {
                 f64::NAN
             } else {
-                t - thrust
+                m.thrust - thrust
             }
         };
         // The fit through Φ = 0 and ±1 rad is only approximate for the
@@ -135,16 +129,14 @@ impl Flight {
         };
         // Lift and thrust together from (α0, the fit's Φ); the secant on Φ
         // below, with a root-angle solve at each Φ, where that fails.
-        if let Some(s) = setup {
-            let t = self.trim_free_joint(omega, (lift, thrust), [alpha0, phi], s, None);
-            if let Some((a, phi, c, jac)) = t.filter(|t| near(t.1)) {
-                if let Some(w) = warm {
-                    let mut track = Track::default();
-                    track.push(omega, [a, phi]);
-                    *w = Some(TrimStart::Free { track, jac });
-                }
-                return Ok((a, phi, c));
+        let t = self.trim_free_joint(omega, (lift, thrust), [alpha0, phi], s, None);
+        if let Some((a, phi, c, jac)) = t.filter(|t| near(t.1)) {
+            if let Some(w) = warm {
+                let mut track = Track::default();
+                track.push(omega, [a, phi]);
+                *w = Some(TrimStart::Free { track, jac });
             }
+            return Ok((a, phi, c));
         }
         // Secant on Φ from the quadratic fit's root (the thrust residual is
         // smooth and monotonic there); converged when the step is below

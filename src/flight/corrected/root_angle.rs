@@ -7,41 +7,26 @@ use crate::solve;
 use crate::wingbeat;
 
 impl Flight {
-    /// The root angle ᾱ_g0 [rad] at which the mean lift is `lift` [ρSv²]
-    /// with flap amplitude Φ [rad], and the cycle there, by cycle analyses
-    /// with `setup` (the model's set-up at ω, or None for a quadratic
-    /// model), starting from ᾱ_g0 = `alpha0` [rad]; NaN where no root angle
-    /// gives the lift (the cycle is then at the last angle tried).
-    ///
-    /// For a quadratic model the mean lift is exactly linear in ᾱ_g0: two
-    /// cycles at ᾱ_g0 = `alpha0` and `alpha0` + 1 give the ᾱ_g0 of the
-    /// required lift, a third its cycle. For the corrected model, see
-    /// [`Flight::free_root_angle`].
+    /// The root angle ᾱ_g0 [rad] at which the corrected model's mean lift
+    /// is `lift` [ρSv²] with flap amplitude Φ [rad] (by
+    /// [`Flight::free_root_angle`]), and the cycle there, with `setup` (the
+    /// model's set-up at ω), starting from ᾱ_g0 = `alpha0` [rad]; NaN
+    /// where no root angle gives the lift (the cycle is then at the last
+    /// angle tried).
     pub(in crate::flight) fn free_at(
         &self,
         omega: f64,
         alpha0: f64,
         lift: f64,
         phi: f64,
-        setup: Option<&corrections::Setup>,
+        setup: &corrections::Setup,
     ) -> (f64, wingbeat::Cycle) {
-        match setup {
-            Some(s) => {
-                let r = self.free_root_angle(omega, alpha0, lift, phi, s);
-                let cycle = s.analyse_weighted(&self.wing, &r.kin, &r.weight);
-                (r.checked(cycle.mean.lift, lift), cycle)
-            }
-            None => {
-                let cycle = |a: f64| self.cycle_using(omega, a, phi, None);
-                let l0 = cycle(alpha0).mean.lift;
-                let l1 = cycle(alpha0 + 1.0).mean.lift;
-                let a0 = alpha0 + (lift - l0) / (l1 - l0);
-                (a0, cycle(a0))
-            }
-        }
+        let r = self.free_root_angle(omega, alpha0, lift, phi, setup);
+        let cycle = setup.analyse_weighted(&self.wing, &r.kin, &r.weight);
+        (r.checked(cycle.mean.lift, lift), cycle)
     }
 
-    /// [`Flight::free_at`] of the corrected model with its means alone
+    /// [`Flight::free_at`] with the corrected means alone
     /// (lift, thrust, power, largest section lift; `Setup::means_weighted`,
     /// the same numbers): where the rest of the cycle is not needed.
     pub(in crate::flight) fn free_means_at(
