@@ -160,6 +160,17 @@ impl WeightForm {
     pub fn mean(&self, x: &Signal) -> f64 {
         dot(&coefficients(x), &self.0[0])
     }
+
+    /// The weights ⟨b_p·w⟩ of [`WeightForm::mean`], ⟨x·w⟩ = Σ_p x_p·⟨b_p·w⟩,
+    /// as a signal's coefficients (mean, cosines, sines).
+    pub fn mean_weights(&self) -> Signal {
+        let r = self.0[0];
+        Signal {
+            mean: r[0],
+            cos: [r[1], r[3]],
+            sin: [r[2], r[4]],
+        }
+    }
 }
 
 fn dot(a: &[f64; BASIS], b: &[f64; BASIS]) -> f64 {
@@ -486,6 +497,14 @@ mod tests {
             }
             let one = Signal::constant(1.0);
             assert!((f.mean(&x) - w.mean_product(&x, &one)).abs() < 1e-15);
+            // ⟨x·w⟩ as the weights of x's coefficients (the corrected
+            // lift's linear form takes them).
+            let m = f.mean_weights();
+            let by_weights = m.mean * x.mean
+                + (0..HARMONICS)
+                    .map(|k| m.cos[k] * x.cos[k] + m.sin[k] * x.sin[k])
+                    .sum::<f64>();
+            assert!((by_weights - w.mean_product(&x, &one)).abs() < 1e-15);
         }
     }
 

@@ -200,21 +200,7 @@ impl Core {
     /// lift's cubic needs four).
     fn lift_covector(&self, w: &WeightForm) -> [Signal; LAGGED_MODES] {
         let h = self.half_a * PI;
-        // ⟨b_p·w⟩ for each basis signal b_p.
-        let unit = |p: usize| {
-            let mut b = Signal::default();
-            match p {
-                0 => b.mean = 1.0,
-                p if p % 2 == 1 => b.cos[p / 2] = 1.0,
-                p => b.sin[p / 2 - 1] = 1.0,
-            }
-            w.mean(&b)
-        };
-        let weight = Signal {
-            mean: unit(0),
-            cos: [unit(1), unit(3)],
-            sin: [unit(2), unit(4)],
-        };
+        let weight = w.mean_weights();
         let mut l = [Signal::default(); LAGGED_MODES];
         let a1 = self.modes[0].0;
         l[0] = weight.combine(h * a1, &weight, 0.0);
