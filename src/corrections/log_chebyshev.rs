@@ -63,6 +63,17 @@ pub(super) fn worst_upper(a: &Matrix, b: &Matrix) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// The largest |a_mn − b_mn| over the whole matrices [-] (for matrices
+/// symmetric only to rounding).
+#[cfg(test)]
+pub(super) fn worst(a: &Matrix, b: &Matrix) -> f64 {
+    a.iter()
+        .flatten()
+        .zip(b.iter().flatten())
+        .map(|(x, y)| (*x - *y).abs())
+        .fold(0.0, f64::max)
+}
+
 /// The E entries at x ∈ [min, max] (x clamped into it): on x's piece, the
 /// Chebyshev polynomials T_j(t) by their recurrence (bounded by 1 on
 /// [−1, 1], so as stable as Clenshaw's sum), then each row of

@@ -51,9 +51,9 @@ pub fn matrix(k0: f64) -> Option<Matrix> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::log_chebyshev::{entries_of, worst_upper};
+    use super::super::log_chebyshev::{entries_of, worst, worst_upper};
     use super::*;
-    use crate::corrections::shed_wake::{section_matrices, LAGGED_MODES, SPAN_POINTS};
+    use crate::corrections::shed_wake::{section_matrices, SPAN_POINTS};
 
     /// The model's rule at k0, the table's reference.
     fn rule(k0: f64) -> Matrix {
@@ -115,11 +115,7 @@ mod tests {
             } else {
                 (k0 * (1.0 - 1e-12), k0 * (1.0 + 1e-12))
             };
-            let (a, b) = (lag_matrix(6.0, inside), lag_matrix(6.0, outside));
-            let w = (0..LAGGED_MODES)
-                .flat_map(|m| (0..LAGGED_MODES).map(move |n| (m, n)))
-                .map(|(m, n)| (a[m][n] - b[m][n]).abs())
-                .fold(0.0, f64::max);
+            let w = worst(&lag_matrix(6.0, inside), &lag_matrix(6.0, outside));
             assert!(w < 1e-10, "k0 = {k0}: {w:e}");
         }
     }

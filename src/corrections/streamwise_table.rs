@@ -84,7 +84,7 @@ fn operator_from(nu: f64, c: &Table) -> Matrix {
 
 #[cfg(test)]
 mod tests {
-    use super::super::log_chebyshev::entries_of;
+    use super::super::log_chebyshev::{entries_of, worst};
     use super::*;
 
     /// The fine rule's N(ν) [-], the table's reference.
@@ -101,16 +101,6 @@ mod tests {
         log_chebyshev::fit((NU_MIN, NU_MAX), |nu| {
             entries_of(&fine(nu), |m| (2 * m + 1) as f64)
         })
-    }
-
-    fn worst(a: &Matrix, b: &Matrix) -> f64 {
-        let mut w: f64 = 0.0;
-        for (ra, rb) in a.iter().zip(b) {
-            for (x, y) in ra.iter().zip(rb) {
-                w = w.max((*x - *y).abs());
-            }
-        }
-        w
     }
 
     #[test]
