@@ -96,3 +96,86 @@ impl Div for Complex {
         }
     }
 }
+
+/// The inverse of a complex symmetric matrix (its upper triangle read) by
+/// its factors L·D·Lᵀ, L unit lower triangular, without pivoting (for a
+/// diagonally dominant matrix, such as the shed wake's lag matrices):
+/// K = L⁻ᵀ·D⁻¹·L⁻¹, symmetric, from about 60 complex products for N = 4
+/// where Gauss–Jordan elimination takes about 100.
+pub(super) fn invert_symmetric<const N: usize>(a: [[Complex; N]; N]) -> [[Complex; N]; N] {
+    let zero = Complex::default();
+    let one = Complex::real(1.0);
+    // L·D·Lᵀ = A: d_j = a_jj − Σ_k l_jk²·d_k and l_ij = (a_ji − Σ_k
+    // l_ik·l_jk·d_k)/d_j (k < j < i), with ld[i][k] = l_ik·d_k kept.
+    let mut l = [[zero; N]; N];
+    let mut ld = [[zero; N]; N];
+    let mut inv_d = [zero; N];
+    for j in 0..N {
+        let mut d = a[j][j];
+        for k in 0..j {
+            d = d - l[j][k] * ld[j][k];
+        }
+        inv_d[j] = one / d;
+        for i in j + 1..N {
+            let mut x = a[j][i];
+            for k in 0..j {
+                x = x - ld[i][k] * l[j][k];
+            }
+            ld[i][j] = x;
+            l[i][j] = x * inv_d[j];
+        }
+    }
+    // M = L⁻¹ (unit lower triangular): m_ij = −Σ_{j ≤ k < i} l_ik·m_kj.
+    let mut m = [[zero; N]; N];
+    for i in 0..N {
+        let mut row = [zero; N];
+        row[i] = one;
+        for (j, r) in row.iter_mut().enumerate().take(i) {
+            *r = (j..i).fold(zero, |x, k| x - l[i][k] * m[k][j]);
+        }
+        m[i] = row;
+    }
+    // K_ij = Σ_{k ≥ max(i, j)} m_ki·m_kj/d_k, the upper triangle mirrored.
+    let mut out = [[zero; N]; N];
+    for i in 0..N {
+        for j in i..N {
+            let mut x = zero;
+            for k in j..N {
+                x = x + m[k][i] * m[k][j] * inv_d[k];
+            }
+            out[i][j] = x;
+            out[j][i] = x;
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn symmetric_inverse_inverts() {
+        // A·K = I to rounding (1e-14) for a complex symmetric, diagonally
+        // dominant matrix like the lag's, and K is symmetric.
+        let c = |re: f64, im: f64| Complex::new(re, im);
+        let a = [
+            [c(2.1, 0.4), c(0.3, -0.2), c(-0.1, 0.05), c(0.02, 0.01)],
+            [c(0.3, -0.2), c(3.4, 0.9), c(0.25, 0.1), c(-0.04, 0.03)],
+            [c(-0.1, 0.05), c(0.25, 0.1), c(5.2, -0.3), c(0.15, -0.12)],
+            [c(0.02, 0.01), c(-0.04, 0.03), c(0.15, -0.12), c(7.3, 1.1)],
+        ];
+        let k = invert_symmetric(a);
+        for i in 0..4 {
+            for j in 0..4 {
+                let mut x = Complex::default();
+                for (m, kj) in k.iter().enumerate() {
+                    x = x + a[i][m] * kj[j];
+                }
+                let want = if i == j { 1.0 } else { 0.0 };
+                assert!((x - Complex::real(want)).abs() < 1e-14, "{i} {j}: {x:?}");
+                assert_eq!(k[i][j], k[j][i]);
+            }
+        }
+    }
+}

@@ -51,9 +51,9 @@ use super::oscillating_wake::{prandtl, Matrix};
 /// grid (2026-12-16, every correction), a fifth lagged mode moves the
 /// power by up to 4e-4 (ΔP by 0.04 points) and the flapping thrust by up
 /// to 0.10 points of ΔT*, the lift by under 2e-9 (a sixth, with tables not
-/// checked for six modes, by about a seventh of that). Three modes instead of four would move the power by up to
-/// 7e-4 (ΔP by 0.07 points) and ΔT* by 0.03 points, for 19 % less
-/// tethered work (not taken).
+/// checked for six modes, by about a seventh of that). Three modes instead
+/// of four would move the power by up to 7e-4 (ΔP by 0.07 points) and ΔT*
+/// by 0.03 points, for 19 % less tethered work (not taken).
 pub const LAGGED_MODES: usize = 4;
 
 /// Quadrature points on 0 < θ < π/2 of the spanwise lag matrix (the
@@ -120,7 +120,7 @@ fn lag_matrices_with<const J: usize>(
                 mat[m][n] = g[m.min(n)][m.max(n)].scale(0.5 * series_aspect) + t[m][n];
             }
         }
-        *o = invert(mat);
+        *o = super::complex::invert_symmetric(mat);
     }
     out
 }
@@ -175,59 +175,6 @@ pub(super) fn section_matrices<const J: usize>(
         }
     }
     gs
-}
-
-/// The inverse of a complex symmetric matrix (its upper triangle read) by
-/// its factors L·D·Lᵀ, L unit lower triangular, without pivoting (the lag
-/// matrices are diagonally dominant): K = L⁻ᵀ·D⁻¹·L⁻¹, symmetric, from
-/// about 60 complex products for N = 4 where Gauss–Jordan elimination
-/// takes about 100.
-fn invert<const N: usize>(a: [[Complex; N]; N]) -> [[Complex; N]; N] {
-    let zero = Complex::default();
-    let one = Complex::real(1.0);
-    // L·D·Lᵀ = A: d_j = a_jj − Σ_k l_jk²·d_k and l_ij = (a_ji − Σ_k
-    // l_ik·l_jk·d_k)/d_j (k < j < i), with ld[i][k] = l_ik·d_k kept.
-    let mut l = [[zero; N]; N];
-    let mut ld = [[zero; N]; N];
-    let mut inv_d = [zero; N];
-    for j in 0..N {
-        let mut d = a[j][j];
-        for k in 0..j {
-            d = d - l[j][k] * ld[j][k];
-        }
-        inv_d[j] = one / d;
-        for i in j + 1..N {
-            let mut x = a[j][i];
-            for k in 0..j {
-                x = x - ld[i][k] * l[j][k];
-            }
-            ld[i][j] = x;
-            l[i][j] = x * inv_d[j];
-        }
-    }
-    // M = L⁻¹ (unit lower triangular): m_ij = −Σ_{j ≤ k < i} l_ik·m_kj.
-    let mut m = [[zero; N]; N];
-    for i in 0..N {
-        let mut row = [zero; N];
-        row[i] = one;
-        for (j, r) in row.iter_mut().enumerate().take(i) {
-            *r = (j..i).fold(zero, |x, k| x - l[i][k] * m[k][j]);
-        }
-        m[i] = row;
-    }
-    // K_ij = Σ_{k ≥ max(i, j)} m_ki·m_kj/d_k, the upper triangle mirrored.
-    let mut out = [[zero; N]; N];
-    for i in 0..N {
-        for j in i..N {
-            let mut x = zero;
-            for k in j..N {
-                x = x + m[k][i] * m[k][j] * inv_d[k];
-            }
-            out[i][j] = x;
-            out[j][i] = x;
-        }
-    }
-    out
 }
 
 /// Below this reduced frequency C(k) is taken as exactly 1 (its deviation
@@ -507,31 +454,6 @@ mod tests {
                 for (x, y) in ra.iter().zip(rb) {
                     assert!((*x - *y).abs() < 5e-6, "k0 = {k0}: {x:?} vs {y:?}");
                 }
-            }
-        }
-    }
-
-    #[test]
-    fn symmetric_inverse_inverts() {
-        // A·K = I to rounding (1e-14) for a complex symmetric, diagonally
-        // dominant matrix like the lag's, and K is symmetric.
-        let c = |re: f64, im: f64| Complex::new(re, im);
-        let a = [
-            [c(2.1, 0.4), c(0.3, -0.2), c(-0.1, 0.05), c(0.02, 0.01)],
-            [c(0.3, -0.2), c(3.4, 0.9), c(0.25, 0.1), c(-0.04, 0.03)],
-            [c(-0.1, 0.05), c(0.25, 0.1), c(5.2, -0.3), c(0.15, -0.12)],
-            [c(0.02, 0.01), c(-0.04, 0.03), c(0.15, -0.12), c(7.3, 1.1)],
-        ];
-        let k = invert(a);
-        for i in 0..4 {
-            for j in 0..4 {
-                let mut x = Complex::default();
-                for (m, kj) in k.iter().enumerate() {
-                    x = x + a[i][m] * kj[j];
-                }
-                let want = if i == j { 1.0 } else { 0.0 };
-                assert!((x - Complex::real(want)).abs() < 1e-14, "{i} {j}: {x:?}");
-                assert_eq!(k[i][j], k[j][i]);
             }
         }
     }
