@@ -218,7 +218,8 @@ fn oscillating_wake_against_the_stored_vlm() {
         let t = std::time::Instant::now();
         let runs = 200;
         for i in 0..runs {
-            let s = corrections::setup(&wing, 1.0 + 1e-3 * i as f64, Model::Corrected(c));
+            let modes = corrections::Modes::new(&wing);
+            let s = corrections::setup(&wing, &modes, 1.0 + 1e-3 * i as f64, Model::Corrected(c));
             std::hint::black_box(s);
         }
         println!(

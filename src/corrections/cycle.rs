@@ -37,6 +37,7 @@
 
 mod means;
 
+pub use means::Modes;
 pub(super) use means::{Core, Extra, TwistTerms};
 
 use super::finite_amplitude::WeightForm;
@@ -62,8 +63,13 @@ pub struct Setup {
 impl Setup {
     /// For the wing `wing` at frequency ω [-] with corrections `c`.
     pub fn new(wing: &Wing, omega: f64, c: Corrections) -> Setup {
+        Setup::with_modes(wing, &Modes::new(wing), omega, c)
+    }
+
+    /// [`Setup::new`] with the wing's modes' constants already built.
+    pub fn with_modes(wing: &Wing, modes: &Modes, omega: f64, c: Corrections) -> Setup {
         Setup {
-            core: Core::new(wing, omega, c),
+            core: Core::new(wing, modes, omega, c),
             corrections: c,
         }
     }

@@ -46,7 +46,7 @@ pub mod tethered;
 mod wake_functions;
 
 pub use complex::Complex;
-pub use cycle::{analyse_corrected, CycleMeans, Setup};
+pub use cycle::{analyse_corrected, CycleMeans, Modes, Setup};
 
 use crate::error::Error;
 use crate::lifting_line::Wing;
@@ -207,10 +207,10 @@ pub fn analyse(wing: &Wing, kin: &Kinematics, model: Model) -> Cycle {
 }
 
 /// The frequency-dependent set-up of [`analyse`] at frequency ω [-] on
-/// `wing`, to share between analyses at one frequency (None for a
-/// quadratic model, which needs none).
-pub fn setup(wing: &Wing, omega: f64, model: Model) -> Option<Setup> {
-    (!model.is_quadratic()).then(|| Setup::new(wing, omega, model.corrections()))
+/// `wing` with its modes' constants `modes`, to share between analyses at
+/// one frequency (None for a quadratic model, which needs none).
+pub fn setup(wing: &Wing, modes: &Modes, omega: f64, model: Model) -> Option<Setup> {
+    (!model.is_quadratic()).then(|| Setup::with_modes(wing, modes, omega, model.corrections()))
 }
 
 /// [`analyse`] with the set-up of `kin`'s frequency built by [`setup`] for

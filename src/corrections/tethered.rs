@@ -6,7 +6,7 @@
 //!
 //! `tests` checks every mean against `cycle::analyse_corrected`.
 
-use super::cycle::{Core, Extra, TwistTerms};
+use super::cycle::{Core, Extra, Modes, TwistTerms};
 use super::finite_amplitude::WeightForm;
 use super::Corrections;
 use crate::lifting_line::{var, Wing};
@@ -67,10 +67,12 @@ const ROOT_STEPS: usize = 30;
 const SCAN_CELLS: usize = 64;
 
 impl Tethered {
-    /// Set up for dimensionless frequency ω, twist ratio κ, mean twist
-    /// gradient ᾱ1 [rad] and mean flap angle ϕ̄ [rad].
+    /// Set up on `wing` with its modes' constants `modes` for dimensionless
+    /// frequency ω, twist ratio κ, mean twist gradient ᾱ1 [rad] and mean
+    /// flap angle ϕ̄ [rad].
     pub fn new(
         wing: &Wing,
+        modes: &Modes,
         c: Corrections,
         omega: f64,
         twist_ratio: f64,
@@ -79,7 +81,7 @@ impl Tethered {
     ) -> Tethered {
         let d = &wing.forms().induced_drag.0;
         Tethered {
-            core: Core::new(wing, omega, c),
+            core: Core::new(wing, modes, omega, c),
             finite_amplitude: c.finite_amplitude,
             omega,
             twist_ratio,
@@ -278,7 +280,7 @@ mod tests {
                 (1.5, 0.6, 0.9, -0.02, 0.1),
                 (0.3, 0.2, 0.0, 0.03, -0.15),
             ] {
-                let t = Tethered::new(&wing, c, omega, kappa, a1, mean_flap);
+                let t = Tethered::new(&wing, &Modes::new(&wing), c, omega, kappa, a1, mean_flap);
                 let a = 0.07;
                 let kin = Wingbeat {
                     omega,

@@ -44,7 +44,7 @@ impl Flight {
         let setup = match setup {
             Some(s) => Some(s),
             None => {
-                built = corrections::setup(&self.wing, omega, self.model);
+                built = corrections::setup(&self.wing, &self.modes, omega, self.model);
                 built.as_ref()
             }
         };

@@ -134,7 +134,7 @@ impl<'a> AtSpeed<'a> {
         let omega = flight.omega(v);
         let tethered = flight.corrected_tethered(v);
         let setup = match flight.mode {
-            Mode::Free => corrections::setup(&flight.wing, omega, flight.model),
+            Mode::Free => corrections::setup(&flight.wing, &flight.modes, omega, flight.model),
             Mode::Tethered => None,
         };
         Some(AtSpeed {

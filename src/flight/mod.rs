@@ -67,6 +67,10 @@ pub struct Flight {
     /// The aerodynamic model of every cycle analysis.
     model: Model,
     wing: Wing,
+    /// The corrected model's constants of the wing's lagged modes, built
+    /// with the wing (they depend on it alone), for the set-up at each
+    /// speed.
+    modes: corrections::Modes,
     /// Semi-span s [m].
     semi_span: f64,
     /// Area of one wing S [m²].
@@ -105,6 +109,7 @@ impl Flight {
             viscosity: kinematic_viscosity(density),
             lift_per_alpha,
             tethered: Tethered::new(&wing, stroke.twist_ratio),
+            modes: corrections::Modes::new(&wing),
             wing,
         })
     }
@@ -146,6 +151,7 @@ impl Flight {
             model,
             lift_per_alpha: (2.0 * lift[var::ALPHA0], 2.0 * lift[var::ALPHA1]),
             tethered: Tethered::new(&wing, self.stroke.twist_ratio),
+            modes: corrections::Modes::new(&wing),
             wing,
             ..self.clone()
         })

@@ -142,6 +142,7 @@ impl Flight {
         (self.mode == Mode::Tethered && !self.model.is_quadratic()).then(|| {
             corrections::tethered::Tethered::new(
                 &self.wing,
+                &self.modes,
                 self.model.corrections(),
                 self.omega(v),
                 self.stroke.twist_ratio,

@@ -82,9 +82,48 @@ pub(in crate::corrections) struct Parts {
     pub(in crate::corrections) drag: f64,
 }
 
+/// The lagged modes' constants of one wing, which depend on its A·E and
+/// the mode alone: built once a wing and shared by the set-ups at every
+/// frequency (`corrections::setup`, `tethered::Tethered::new`).
+#[derive(Debug, Clone, Copy)]
+pub struct Modes {
+    /// Per lagged mode: A_n, c_n, I_1n and the shapes of y⁰…y³.
+    constants: [(f64, f64, f64, [f64; 4]); LAGGED_MODES],
+    /// Per lagged mode: the pitch-rate shapes of sinθ and sinθ·|y|.
+    pitch_shapes: [[f64; 2]; LAGGED_MODES],
+}
+
+impl Modes {
+    /// The constants of the modes of `wing`.
+    pub fn new(wing: &Wing) -> Modes {
+        let ae = wing.series_aspect();
+        Modes {
+            constants: std::array::from_fn(|m| {
+                let n = 2 * m as u32 + 1;
+                (
+                    series::a_n(ae, n),
+                    series::c_n(n),
+                    series::i_1n(n),
+                    [0, 1, 2, 3].map(|k| finite_amplitude::shape(k, n)),
+                )
+            }),
+            pitch_shapes: std::array::from_fn(|m| {
+                let n = 2 * m as u32 + 1;
+                [pitch_rate::shape(0, n), pitch_rate::shape(1, n)]
+            }),
+        }
+    }
+}
+
 impl Core {
-    /// For the wing `wing` at frequency ω [-] with corrections `c`.
-    pub(in crate::corrections) fn new(wing: &Wing, omega: f64, c: Corrections) -> Core {
+    /// For the wing `wing` with its modes' constants `modes` (of the same
+    /// wing) at frequency ω [-] with corrections `c`.
+    pub(in crate::corrections) fn new(
+        wing: &Wing,
+        modes: &Modes,
+        omega: f64,
+        c: Corrections,
+    ) -> Core {
         use var::*;
         let ae = wing.series_aspect();
         let k0 = shed_wake::root_reduced_frequency(omega, wing.aspect_ratio());
@@ -101,16 +140,6 @@ impl Core {
             )
         });
         let d = &wing.forms().induced_drag.0;
-        let mut modes = [(0.0, 0.0, 0.0, [0.0; 4]); LAGGED_MODES];
-        for (m, mode) in modes.iter_mut().enumerate() {
-            let n = 2 * m as u32 + 1;
-            *mode = (
-                series::a_n(ae, n),
-                series::c_n(n),
-                series::i_1n(n),
-                [0, 1, 2, 3].map(|k| finite_amplitude::shape(k, n)),
-            );
-        }
         Core {
             half_a: 0.5 * wing.aspect_ratio(),
             ae,
@@ -119,11 +148,8 @@ impl Core {
                 [d[ALPHA0][ALPHA0], d[ALPHA0][ALPHA1]],
                 [d[ALPHA1][ALPHA0], d[ALPHA1][ALPHA1]],
             ],
-            modes,
-            pitch_shapes: std::array::from_fn(|m| {
-                let n = 2 * m as u32 + 1;
-                [pitch_rate::shape(0, n), pitch_rate::shape(1, n)]
-            }),
+            modes: modes.constants,
+            pitch_shapes: modes.pitch_shapes,
             finite_amplitude: c.finite_amplitude,
             pitch_rate: c.pitch_rate,
         }
