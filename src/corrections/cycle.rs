@@ -99,8 +99,7 @@ impl Setup {
     /// residuals and the free trims' brackets need.
     pub fn means_weighted(&self, wing: &Wing, kin: &Kinematics, w: &WeightForm) -> CycleMeans {
         let u = kin.load_signals();
-        let g = wingbeat::gram(&u);
-        let m = means_of(wing, &u, &g, kin, &self.core, w);
+        let m = means_of(&u, kin, &self.core, w);
         CycleMeans {
             max_section_lift: wingbeat::max_section_lift(wing, &u[var::ALPHA0], &u[var::ALPHA1]),
             ..m
@@ -142,20 +141,14 @@ pub struct CycleMeans {
     pub max_section_lift: f64,
 }
 
-/// The corrected lift, thrust, power and drag of the load signals `u` with
-/// Gram matrix `g` (`wingbeat::gram`): the paper's quasi-steady power plus
-/// the parts' change, the parts' lift and drag, and T = P − D. The largest
-/// section lift is left at 0 (the caller's, where it needs it).
-fn means_of(
-    wing: &Wing,
-    u: &[Signal; var::LEN],
-    g: &[[f64; var::LEN]; var::LEN],
-    kin: &Kinematics,
-    core: &Core,
-    w: &WeightForm,
-) -> CycleMeans {
+/// The corrected lift, thrust, power and drag of the load signals `u`: the
+/// paper's quasi-steady power (`Core::quasi_steady_power`, its four
+/// products rather than the whole Gram matrix) plus the parts' change, the
+/// parts' lift and drag, and T = P − D. The largest section lift is left
+/// at 0 (the caller's, where it needs it).
+fn means_of(u: &[Signal; var::LEN], kin: &Kinematics, core: &Core, w: &WeightForm) -> CycleMeans {
     let p = core.parts(u, w, &core.extra(kin));
-    let power = wingbeat::mean_by_gram(&wing.forms().power, g) + p.power_change;
+    let power = core.quasi_steady_power(u) + p.power_change;
     CycleMeans {
         lift: p.lift,
         thrust: power - p.drag,
@@ -179,7 +172,7 @@ fn analyse_with(
     let g = wingbeat::gram(&u);
     let forms = wing.forms();
     let paper = |q: &QuadForm| wingbeat::mean_by_gram(q, &g);
-    let m = means_of(wing, &u, &g, kin, core, w);
+    let m = means_of(&u, kin, core, w);
     let means = Loads {
         lift: m.lift,
         thrust: m.thrust,
@@ -253,6 +246,25 @@ mod tests {
         ] {
             assert!(close(x, y, 1e-12), "{x} vs {y}");
         }
+    }
+
+    #[test]
+    fn quasi_steady_power_is_the_power_form_mean() {
+        // `Core::quasi_steady_power` takes four products of the power form;
+        // the general mean over all its entries must agree (to rounding,
+        // 1e-14: the sums run in another order), with every signal present.
+        let wing = corrections::wing(7.0, Model::Corrected(Corrections::ALL)).unwrap();
+        let mut kin = beat(1.1, 0.5);
+        kin.heave_rate = Signal {
+            mean: 0.01,
+            cos: [0.03, -0.004],
+            sin: [0.01, 0.002],
+        };
+        let u = kin.load_signals();
+        assert!(u.iter().all(|x| x.mean_product(x) > 0.0));
+        let core = Core::new(&wing, &Modes::new(&wing), kin.omega, Corrections::ALL);
+        let general = wingbeat::mean_of(&wing.forms().power, &u);
+        assert!(close(core.quasi_steady_power(&u), general, 1e-14));
     }
 
     #[test]

@@ -23,6 +23,10 @@ pub(in crate::corrections) struct Core {
     lag: Option<[[[Complex; LAGGED_MODES]; LAGGED_MODES]; HARMONICS]>,
     /// Induced-drag form entries over (α0, α1) [ρSv²].
     induced: [[f64; 2]; 2],
+    /// The quasi-steady power form's coefficients of ⟨r·α⟩ for r over
+    /// (ϕ', h') and α over (α0, α1), both halves of the symmetric matrix
+    /// [ρSv³] (its only entries: `lifting_line::build_forms`).
+    power: [[f64; 2]; 2],
     /// Per lagged mode: A_n, c_n, I_1n and the shapes of y⁰…y³.
     modes: [(f64, f64, f64, [f64; 4]); LAGGED_MODES],
     /// Per lagged mode: the pitch-rate shapes of sinθ and sinθ·|y|
@@ -140,6 +144,8 @@ impl Core {
             )
         });
         let d = &wing.forms().induced_drag.0;
+        let p = &wing.forms().power.0;
+        let power = [FLAP_RATE, HEAVE_RATE].map(|r| [ALPHA0, ALPHA1].map(|a| p[r][a] + p[a][r]));
         Core {
             half_a: 0.5 * wing.aspect_ratio(),
             ae,
@@ -148,6 +154,7 @@ impl Core {
                 [d[ALPHA0][ALPHA0], d[ALPHA0][ALPHA1]],
                 [d[ALPHA1][ALPHA0], d[ALPHA1][ALPHA1]],
             ],
+            power,
             modes: modes.constants,
             pitch_shapes: modes.pitch_shapes,
             finite_amplitude: c.finite_amplitude,
@@ -203,6 +210,19 @@ impl Core {
             }
         }
         a
+    }
+
+    /// The paper's quasi-steady mean power [ρSv³] of the load signals `u`
+    /// (`lifting_line::build_forms`' power form, by its four products).
+    pub(in crate::corrections) fn quasi_steady_power(&self, u: &[Signal; var::LEN]) -> f64 {
+        use var::*;
+        let mut p = 0.0;
+        for (r, row) in [FLAP_RATE, HEAVE_RATE].into_iter().zip(&self.power) {
+            for (a, c) in [ALPHA0, ALPHA1].into_iter().zip(row) {
+                p += c * u[r].mean_product(&u[a]);
+            }
+        }
+        p
     }
 
     /// The mean lift [ρSv²] of the mode drives `drive`: (A/2)·π·⟨a_1·w⟩
