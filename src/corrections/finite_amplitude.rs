@@ -222,7 +222,8 @@ pub fn exact_angle_terms(kin: &Kinematics) -> [Signal; 4] {
         product(&g00, &g0).combine(-1.0 / 6.0, &zero, 0.0),
         product(&g00, &g1.combine(1.0, &rate, 1.0)).combine(-0.5, &zero, 0.0),
         product(&g11, &g0).combine(-0.5, &product(&g01, &rate), -1.0),
-        product(&g11, &g1).combine(-1.0 / 6.0, &product(&g11, &rate), -0.5),
+        // −g1²·(g1/6 + ϕ'/2): one product (bilinear).
+        product(&g11, &g1.combine(-1.0 / 6.0, &rate, -0.5)),
     ]
 }
 

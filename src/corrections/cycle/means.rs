@@ -70,7 +70,8 @@ impl TwistTerms {
         let g11 = product(&g1, &g1);
         TwistTerms {
             y2: g11.combine(-0.5, &product(&g1, &rate), -1.0),
-            y3: product(&g11, &g1).combine(-1.0 / 6.0, &product(&g11, &rate), -0.5),
+            // As in `exact_angle_terms`: −g1²·(g1/6 + ϕ'/2).
+            y3: product(&g11, &g1.combine(-1.0 / 6.0, &rate, -0.5)),
         }
     }
 }
