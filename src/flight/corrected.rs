@@ -221,10 +221,10 @@ impl Flight {
                 return None;
             }
             let kin = self.flown_using(omega, a, phi, system.as_ref());
-            let c = setup.analyse_weighted(&self.wing, &kin, &setup.weight(&kin.flap_angle));
-            let r = [c.mean.lift - lift, c.mean.thrust - thrust];
-            *last.borrow_mut() = Some((a, phi, c));
-            Some(r)
+            let w = setup.weight(&kin.flap_angle);
+            let m = setup.means_weighted(&self.wing, &kin, &w);
+            *last.borrow_mut() = Some((a, phi, kin, w));
+            Some([m.lift - lift, m.thrust - thrust])
         };
         let h = [1e-6, 1e-6 * phi0];
         let tol = |[a, phi]: [f64; 2]| [1e-13 * (1.0 + a.abs()), 1e-13 * phi];
@@ -236,7 +236,10 @@ impl Flight {
         if !rises {
             return None;
         }
-        last.into_inner().map(|(a, phi, c)| (a, phi, c, j))
+        // The whole cycle at the last point evaluated, the trim (its means
+        // are the residuals', bit for bit: `Setup::means_weighted`).
+        last.into_inner()
+            .map(|(a, phi, kin, w)| (a, phi, setup.analyse_weighted(&self.wing, &kin, &w), j))
     }
 }
 
