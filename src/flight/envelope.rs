@@ -100,7 +100,13 @@ impl Flight {
     /// [`Flight::level_margins`] with the trim started from `level` (the
     /// corrected model's last trims of a search; updated).
     fn level_margins_warm(&self, v: f64, level: &mut Option<TrimStart>) -> (f64, f64) {
-        match self.trim_warm(v, 0.0, None, Some(level)).ok() {
+        self.margins_of(self.trim_warm(v, 0.0, None, Some(level)).ok().as_ref())
+    }
+
+    /// The margins of [`Flight::level_margins`] of the level trim `trim`
+    /// (−1 each where there is none).
+    fn margins_of(&self, trim: Option<&Trim>) -> (f64, f64) {
+        match trim {
             Some(t) => (
                 self.bird.power_available_w - t.power_required,
                 self.bird.max_lift_coefficient - t.max_section_lift,
@@ -113,7 +119,12 @@ impl Flight {
     /// margins (≥ 0 where level flight is possible), and which one it is,
     /// the trim started from `level` (updated).
     fn level_margin(&self, v: f64, level: &mut Option<TrimStart>) -> (f64, Limit) {
-        let (p, s) = self.level_margins_warm(v, level);
+        self.relative_margin(self.level_margins_warm(v, level))
+    }
+
+    /// The smaller of the relative margins of `(power, stall)` margins
+    /// ([`Flight::level_margins`]) and which one it is.
+    fn relative_margin(&self, (p, s): (f64, f64)) -> (f64, Limit) {
         let p = p / self.bird.power_available_w.max(1e-12);
         let s = s / self.bird.max_lift_coefficient;
         if p <= s {
@@ -141,18 +152,17 @@ impl Flight {
         };
         // The level trims and the climbs along the scan (sharing each
         // speed's set-up), then the minimisations; the climbs each
-        // started from the roots of the one before.
+        // started from the roots of the one before. The level margins
+        // come from the scan's trims.
         let (mut start, mut level) = (ClimbStart::default(), None);
-        let (powers, scan): (Vec<f64>, Vec<f64>) = speeds
-            .iter()
-            .map(|&v| {
-                let (t, c) = self.level_trim_and_climb(v, &mut start, &mut level);
-                (
-                    t.map_or(f64::INFINITY, |t| t.power_required),
-                    c.map_or(f64::INFINITY, |c| -c.rate),
-                )
-            })
-            .unzip();
+        let (mut powers, mut scan, mut margins) = (Vec::new(), Vec::new(), Vec::new());
+        for &v in &speeds {
+            let (t, c) = self.level_trim_and_climb(v, &mut start, &mut level);
+            let t = t.ok();
+            powers.push(t.map_or(f64::INFINITY, |t| t.power_required));
+            scan.push(c.map_or(f64::INFINITY, |c| -c.rate));
+            margins.push(self.relative_margin(self.margins_of(t.as_ref())).0);
+        }
         let ranges: Vec<f64> = speeds.iter().zip(&powers).map(|(v, p)| p / v).collect();
         let (mut search_p, mut search_r) = (None, None);
         let min_power_speed =
@@ -196,8 +206,10 @@ impl Flight {
         }) = best_climb
         {
             if rate >= 0.0 {
-                // Each limit's search (the scan from the best climb, then
-                // the root) keeps its own trims to start from.
+                // The scan's last speed on each side of the best climb
+                // where level flight is not possible brackets each limit
+                // with it; each limit's root search keeps its own trims
+                // to start from.
                 let (below, above) = (RefCell::new(None), RefCell::new(None));
                 let margin_below = |v: f64| self.level_margin(v, &mut below.borrow_mut()).0;
                 let margin_above = |v: f64| self.level_margin(v, &mut above.borrow_mut()).0;
@@ -210,20 +222,14 @@ impl Flight {
                 let below_at = |v: f64| limit_at(v, &below);
                 let above_at = |v: f64| limit_at(v, &above);
                 min_speed = Some(
-                    match speeds
-                        .iter()
-                        .rposition(|&v| v < v_best && margin_below(v) < 0.0)
-                    {
+                    match (0..SCAN_POINTS).rposition(|i| speeds[i] < v_best && margins[i] < 0.0) {
                         Some(i) => solve::root(margin_below, speeds[i], v_best, SPEED_TOL)
                             .map_or_else(|| below_at(v_best), below_at),
                         None => below_at(speeds[0]),
                     },
                 );
                 max_speed = Some(
-                    match speeds
-                        .iter()
-                        .position(|&v| v > v_best && margin_above(v) < 0.0)
-                    {
+                    match (0..SCAN_POINTS).position(|i| speeds[i] > v_best && margins[i] < 0.0) {
                         Some(j) => solve::root(margin_above, v_best, speeds[j], SPEED_TOL)
                             .map_or_else(|| above_at(v_best), above_at),
                         None => above_at(speeds[SCAN_POINTS - 1]),
