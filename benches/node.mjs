@@ -61,9 +61,13 @@ for (const mode of ["tethered", "free"]) {
     report(`flightPerformance, rock pigeon, ${mode}, ${model}`, time(() => fl.flightPerformance({ ...pigeon, mode, model })));
   }
 }
-const kappas7 = [0, 0.15, 0.3, 0.45, 0.6, 0.75, 0.9];
+// The page's twist study: 19 ratios from 0 to 0.9, run 4 to a task (www/app.js).
+const kappas19 = Array.from({ length: 19 }, (_, i) => Number((0.05 * i).toFixed(6)));
 for (const mode of ["tethered", "free"]) {
-  report(`twistStudy, 7 twist ratios 0-0.9, corrected, ${mode}`, time(() => fl.twistStudy({ ...pigeon, twistRatios: kappas7, model: "corrected", mode })));
+  for (const model of ["paper", "corrected"]) {
+    report(`twistStudy, 19 twist ratios 0-0.9, ${model}, ${mode}`, time(() => fl.twistStudy({ ...pigeon, twistRatios: kappas19, model, mode })));
+  }
+  report(`twistStudy, 4 twist ratios (one page task), corrected, ${mode}`, time(() => fl.twistStudy({ ...pigeon, twistRatios: kappas19.slice(8, 12), model: "corrected", mode })));
 }
 report("range on 50 g of fat (81 best-speed solves)", time(() => fl.range({ bird: { ...bird, massKg: 0.405, fatMassKg: 0.05 }, wingbeat })));
 report("comparePowerCurves, 3 models x 200 speeds", time(() => fl.comparePowerCurves({ bird, wingbeat })));

@@ -27,12 +27,12 @@ import { curvesCsv, curvesJson, saveBlob } from "./downloads.js";
 
 const $ = (sel) => document.querySelector(sel);
 const TWIST_COUNT = 19;
-/** Twist ratios of the study in the corrected model. */
-const TWIST_COUNT_CORRECTED = 7;
-// The twist study (paper, 19 ratios: 1.3 ms tethered, 4.5 ms free; corrected,
-// 7 ratios: 12.5 ms and 24.1 ms, make bench on 2026-12-16 18:35 UTC) does not depend on the
-// airspeed of the wingbeat plots: it runs once the input has been quiet this long.
+// The twist study (19 ratios, one envelope each: paper 1.3 ms tethered, 4.5 ms free;
+// corrected about 1.5 and 2.3 ms a ratio, make bench on 2026-12-16 21:14 UTC) does not
+// depend on the airspeed of the wingbeat plots: it runs once the input has been quiet
+// this long, TWIST_CHUNK ratios at a time, yielding to input between chunks.
 const TWIST_QUIET_MS = { tethered: 120, free: 250 };
+const TWIST_CHUNK = 4;
 
 // Benchmark hooks for the end-to-end tests: one entry per recompute, one per twist study.
 window.__flaplineTimings = [];
@@ -126,12 +126,17 @@ function peerToggles() {
   return { pennycuick2008: $("#show-pennycuick").checked, kleinHeerenbrink2015: $("#show-afpt").checked };
 }
 
-function twistRatios(k, model) {
+function twistRatios(k) {
   const lo = Math.min(0, k);
   const hi = Math.max(0.9, k);
-  // The corrected model's envelopes cost tens of times the paper's: fewer twist ratios keep the page responsive.
-  const count = model === "corrected" ? TWIST_COUNT_CORRECTED : TWIST_COUNT;
-  return Array.from({ length: count }, (_, i) => Number((lo + ((hi - lo) * i) / (count - 1)).toFixed(6)));
+  return Array.from({ length: TWIST_COUNT }, (_, i) => Number((lo + ((hi - lo) * i) / (TWIST_COUNT - 1)).toFixed(6)));
+}
+
+/** One twist study from the studies of consecutive chunks of its ratios (each ratio's envelope is its own). */
+function joinTwist(parts) {
+  const out = {};
+  for (const key of Object.keys(parts[0])) out[key] = parts.flatMap((p) => p[key]);
+  return out;
 }
 
 class InputError extends Error {
@@ -174,7 +179,7 @@ function compute(trigger) {
     Object.assign(cache, { perfKey, resolved, perf, grid, beatKey: null, otherKey: null });
   }
   const { resolved, perf, grid } = cache;
-  const result = { inputs, resolved, perf, grid, peers: null, showPeers: peerToggles(), k: v.k, ks: twistRatios(v.k, state.model), twist: null, twistMs: null };
+  const result = { inputs, resolved, perf, grid, peers: null, showPeers: peerToggles(), k: v.k, ks: twistRatios(v.k), twist: null, twistMs: null };
   // The other aerodynamic model's power curve on the same speeds, when asked for.
   result.showOther = $("#show-other-model").checked;
   if (result.showOther) result.other = otherModel(inputs, grid, perfKey);
@@ -188,6 +193,8 @@ function compute(trigger) {
     Object.assign(result, { twist: cache.twist, twistMs: cache.twistMs, twistError: cache.twistError });
   } else {
     result.twistPending = true;
+    // A study under way for the same inputs goes on (the airspeed of the wingbeat plots moved).
+    if (last?.twistJob && last.twistKey === result.twistKey) Object.assign(result, { twistJob: last.twistJob, twistProgress: last.twistProgress });
   }
   // One wingbeat at the chosen speed.
   const autoV = perf.bestClimb?.speed ?? perf.maxRangeSpeed ?? perf.minPowerSpeed ?? 0.5 * (grid.min + grid.max);
@@ -221,8 +228,8 @@ function otherModel(inputs, grid, perfKey) {
   return cache.other;
 }
 
-/** Run the pending peers' curves and twist study of the shown result (after the input settled). */
-function runTwist() {
+/** Run the pending peers' curves and twist study of the shown result (after the input settled; `all`: the whole study now). */
+function runTwist(all = false) {
   twistTimer = 0;
   const r = last;
   if (r?.peersPending) {
@@ -239,15 +246,29 @@ function runTwist() {
     showPeerTable(r);
   }
   if (r?.twistPending) {
-    const t0 = performance.now();
-    let twist = null;
-    let err = null;
-    try {
-      twist = fl.twistStudy({ ...r.inputs, twistRatios: r.ks });
-    } catch (e) {
-      err = e instanceof Error ? e.message : String(e);
+    // TWIST_CHUNK ratios a task (all at once when `all`, for a download), the
+    // chart note showing the progress; a new input replaces `last`, whose study
+    // goes on from this one's chunks where its twist inputs are the same.
+    const job = (r.twistJob ??= { parts: [], done: 0, ms: 0, error: null });
+    while (job.done < r.ks.length && !job.error) {
+      const ks = r.ks.slice(job.done, job.done + TWIST_CHUNK);
+      const t0 = performance.now();
+      try {
+        job.parts.push(fl.twistStudy({ ...r.inputs, twistRatios: ks }));
+      } catch (e) {
+        job.error = e instanceof Error ? e.message : String(e);
+      }
+      job.ms += performance.now() - t0;
+      job.done += ks.length;
+      if (!all && job.done < r.ks.length && !job.error) {
+        r.twistProgress = { done: job.done, total: r.ks.length };
+        drawTwist(r, r.k);
+        twistTimer = setTimeout(runTwist, 0);
+        return;
+      }
     }
-    const ms = performance.now() - t0;
+    const twist = job.error ? null : joinTwist(job.parts);
+    const [ms, err] = [job.ms, job.error];
     Object.assign(cache, { twistKey: r.twistKey, twist, twistMs: ms, twistError: err });
     Object.assign(r, { twist, twistMs: ms, twistError: err, twistPending: false });
     window.__flaplineTwistTimings.push({ mode: r.inputs.mode, ms });
@@ -417,12 +438,12 @@ function wireDownloads() {
   });
   $("#dl-json").addEventListener("click", () => {
     if (!last) return;
-    if (last.twistPending || last.peersPending) runTwist();
+    if (last.twistPending || last.peersPending) runTwist(true);
     saveBlob(new Blob([curvesJson(last, location.href)], { type: "application/json" }), `${baseName()}.json`);
   });
   $("#dl-png").addEventListener("click", async () => {
     if (!last) return;
-    if (last.twistPending || last.peersPending) runTwist();
+    if (last.twistPending || last.peersPending) runTwist(true);
     await loadCharts();
     flushAll(); // the charts not drawn yet (off screen)
     const name = PRESET[state.preset]?.name ?? "Custom bird";

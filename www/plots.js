@@ -156,9 +156,10 @@ export function drawTwist(r, k) {
   const pending = !r.twist && r.twistPending;
   const t = r.twist ?? (pending ? shownTwist : null);
   if (r.twist) shownTwist = r.twist;
+  const progress = pending && r.twistProgress ? ` ${r.twistProgress.done} of ${r.twistProgress.total} twist ratios done.` : "";
   if (!t) {
     charts.twist.set([[0, 1], ...Array(7).fill([null, null])], {
-      emptyWhy: pending ? "Computing the twist study…" : `No twist study: ${r.twistError ?? "not computed"}`,
+      emptyWhy: pending ? `Computing the twist study…${progress}` : `No twist study: ${r.twistError ?? "not computed"}`,
     });
     return;
   }
@@ -168,7 +169,7 @@ export function drawTwist(r, k) {
   charts.twist.set(t.columns, {
     markers: [{ x: k, label: `κ = ${k}`, color: C.black, dash: [2, 2] }],
     note: pending
-      ? "Updating for the new inputs… (the twist study runs once the input settles; these curves are for the previous inputs)."
+      ? `Updating for the new inputs… (the twist study runs once the input settles; these curves are for the previous inputs).${progress}`
       : `${t.twistRatio.length} twist ratios, other inputs as set; η = (⟨T⟩ − T_glide)/⟨P⟩ at the minimum-power speed.` +
         (r.twistMs != null ? ` Computed in ${fmt(r.twistMs, 0)} ms.` : ""),
     emptyWhy: "No characteristic speeds at any twist ratio: level flight is impossible.",

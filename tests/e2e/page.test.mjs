@@ -164,10 +164,20 @@ test("the aerodynamic model switch: corrected changes the readouts, lives in the
     assert.doesNotMatch(await href(page), /model=/, "the default is not written to the hash");
     const paper = await readouts(page);
     const powerPaper = await chartPixels(page, "power-chart");
+    // The twist chart's notes while the corrected study runs in chunks.
+    await page.evaluate(() => {
+      window.__twistNotes = [];
+      const note = document.querySelector("#twist-chart .chart-note");
+      new MutationObserver(() => window.__twistNotes.push(note.textContent)).observe(note, { childList: true, characterData: true, subtree: true });
+    });
     await page.check('input[name="model"][value="corrected"]');
     await page.waitForFunction(() => document.body.dataset.ready === "true");
     await page.waitForTimeout(300);
     const corrected = await readouts(page);
+    // The corrected model's twist study has the paper's 19 ratios, computed a few at a time with its progress shown.
+    await page.waitForFunction(() => /^19 twist ratios/.test(document.querySelector("#twist-chart .chart-note").textContent), null, { timeout: 5000 });
+    const notes = await page.evaluate(() => window.__twistNotes);
+    assert.ok(notes.some((t) => /\d+ of 19 twist ratios done/.test(t)), `progress shown: ${notes.join(" | ")}`);
     assert.notDeepEqual(corrected, paper, "the corrected model moves the characteristic speeds");
     // Jones' lift slope and the shed wake's lag: less lift per angle, less power per flap:
     // the minimum-power speed changes by a few per cent, not by a factor.
