@@ -283,7 +283,11 @@ impl Core {
 
     /// [`Core::lift_cubic`] with `kin`'s [`TwistTerms`] (None without the
     /// finite-amplitude correction) and pitch-rate terms (None without
-    /// the pitch-rate correction).
+    /// the pitch-rate correction). The lift is Σ_m L_m·d_m over the modes'
+    /// drives (`lift_covector`), and each term of the drives enters mode
+    /// m with its shape s_m,k (`finite_amplitude::shape`: δ_m1 for y⁰,
+    /// c_n for y¹ and α1), so each term X counts once, as C_k·X with
+    /// C_k = Σ_m s_m,k·L_m (and P_k likewise for the pitch-rate terms).
     pub(in crate::corrections) fn lift_cubic_with(
         &self,
         kin: &Kinematics,
@@ -291,62 +295,51 @@ impl Core {
         twist: Option<&TwistTerms>,
         pitch: Option<&[Signal; 2]>,
     ) -> [f64; 4] {
-        let zero = Signal::default();
-        let scaled = |x: &Signal, c: f64| x.combine(c, &zero, 0.0);
+        let form = self.lift_covector(w);
+        let weighted = |shape: &dyn Fn(usize) -> f64| {
+            let mut c = Signal::default();
+            for (m, l) in form.iter().enumerate() {
+                c = c.combine(1.0, l, shape(m));
+            }
+            c
+        };
+        let shapes: [Signal; 4] = std::array::from_fn(|k| weighted(&|m| self.modes[m].3[k]));
         let (alpha0, alpha1) = (kin.alpha0(), kin.alpha1());
-        // drives[p][m]: the coefficient of x^p in mode m's drive: the
-        // linear drive, the pitch-rate terms and the angle terms without r.
-        let mut drives = [[zero; LAGGED_MODES]; 4];
-        for (m, mode) in self.modes.iter().enumerate() {
-            let delta_n1 = if m == 0 { 1.0 } else { 0.0 };
-            let shapes = mode.3;
-            let mut d = alpha0.combine(delta_n1, &alpha1, mode.1);
-            if let Some(terms) = pitch {
-                for (k, term) in terms.iter().enumerate() {
-                    d = d.combine(1.0, term, self.pitch_shapes[m][k]);
-                }
+        let mut lift = [
+            dot(&shapes[0], &alpha0) + dot(&shapes[1], &alpha1),
+            shapes[0].mean,
+            0.0,
+            0.0,
+        ];
+        if let Some(terms) = pitch {
+            for (k, term) in terms.iter().enumerate() {
+                lift[0] += dot(&weighted(&|m| self.pitch_shapes[m][k]), term);
             }
-            drives[1][m] = Signal::constant(delta_n1);
-            if let Some(t) = twist {
-                d = d.combine(1.0, &t.y3, shapes[3]);
-                drives[1][m] = drives[1][m].combine(1.0, &t.y2, shapes[2]);
-                drives[2][m] = scaled(&alpha1, -0.5 * shapes[1]);
-                drives[3][m] = Signal::constant(-shapes[0] / 6.0);
-            }
-            drives[0][m] = d;
         }
-        if twist.is_some() {
-            let r = kin.root_twist.combine(1.0, &kin.pitch, 1.0);
-            // The products with r (none in the tethered wingbeat, where
-            // the root twist is a constant and there is no pitch).
-            if r != zero {
-                // The coefficient `term` of x^p in the y^k angle term.
-                let mut add = |p: usize, k: usize, term: &Signal| {
-                    for (d, mode) in drives[p].iter_mut().zip(&self.modes) {
-                        *d = d.combine(1.0, term, mode.3[k]);
-                    }
-                };
-                let (g1, rate) = (kin.twist_gradient, kin.flap_rate);
-                let g11 = product(&g1, &g1);
-                let rr = product(&r, &r);
-                add(0, 0, &scaled(&product(&rr, &r), -1.0 / 6.0));
-                add(1, 0, &scaled(&rr, -0.5));
-                add(2, 0, &scaled(&r, -0.5));
-                add(0, 1, &scaled(&product(&rr, &alpha1), -0.5));
-                add(1, 1, &scaled(&product(&r, &alpha1), -1.0));
-                add(
-                    0,
-                    2,
+        let Some(t) = twist else {
+            // Without the angle terms the lift is linear in x.
+            return lift;
+        };
+        lift[0] += dot(&shapes[3], &t.y3);
+        lift[1] += dot(&shapes[2], &t.y2);
+        lift[2] = -0.5 * dot(&shapes[1], &alpha1);
+        lift[3] = -shapes[0].mean / 6.0;
+        let r = kin.root_twist.combine(1.0, &kin.pitch, 1.0);
+        // The products with r (none in the tethered wingbeat, where the
+        // root twist is a constant and there is no pitch), in
+        // `exact_angle_terms`' order (the truncated products must match).
+        if r != Signal::default() {
+            let (g1, rate) = (kin.twist_gradient, kin.flap_rate);
+            let g11 = product(&g1, &g1);
+            let rr = product(&r, &r);
+            lift[0] += -dot(&shapes[0], &product(&rr, &r)) / 6.0
+                - 0.5 * dot(&shapes[1], &product(&rr, &alpha1))
+                + dot(
+                    &shapes[2],
                     &product(&g11, &r).combine(-0.5, &product(&product(&r, &g1), &rate), -1.0),
                 );
-            }
-        }
-        // Without the angle terms the lift is linear in x.
-        let powers = if twist.is_some() { 4 } else { 2 };
-        let form = self.lift_covector(w);
-        let mut lift = [0.0; 4];
-        for (l, d) in lift.iter_mut().zip(&drives).take(powers) {
-            *l = lift_by_covector(&form, d);
+            lift[1] += -0.5 * dot(&shapes[0], &rr) - dot(&shapes[1], &product(&r, &alpha1));
+            lift[2] += -0.5 * dot(&shapes[0], &r);
         }
         lift
     }
@@ -460,12 +453,12 @@ impl Core {
 /// Σ_m Σ_p L_m,p·d_m,p: the lift of [`Core::lift_covector`]'s form `l`
 /// for the drives `drive` [ρSv²].
 fn lift_by_covector(l: &[Signal; LAGGED_MODES], drive: &[Signal; LAGGED_MODES]) -> f64 {
-    l.iter()
-        .zip(drive)
-        .map(|(l, d)| {
-            l.mean * d.mean
-                + l.cos.iter().zip(&d.cos).map(|(a, b)| a * b).sum::<f64>()
-                + l.sin.iter().zip(&d.sin).map(|(a, b)| a * b).sum::<f64>()
-        })
-        .sum()
+    l.iter().zip(drive).map(|(l, d)| dot(l, d)).sum()
+}
+
+/// Σ_p l_p·d_p over the coefficients (mean, cosines, sines) of two signals.
+fn dot(l: &Signal, d: &Signal) -> f64 {
+    l.mean * d.mean
+        + l.cos.iter().zip(&d.cos).map(|(a, b)| a * b).sum::<f64>()
+        + l.sin.iter().zip(&d.sin).map(|(a, b)| a * b).sum::<f64>()
 }
