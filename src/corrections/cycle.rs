@@ -421,7 +421,7 @@ mod tests {
         .kinematics();
         let p = wingbeat::analyse(&wing, &kin);
         let f = analyse_corrected(&wing, &kin, only(true, false));
-        let j0 = super::super::finite_amplitude::bessel_j_upto_4(0.35)[0];
+        let j0 = super::super::bessel_j::upto_4(0.35)[0];
         assert!(close(
             f.mean.lift,
             p.mean.lift * j0 * (1.0 - a * a / 6.0),

@@ -257,37 +257,12 @@ pub fn shape(k: u32, n: u32) -> f64 {
     }
 }
 
-/// J_0(x)…J_4(x) by their power series Σ (−1)^m (x/2)^(2m+n)/(m!(m+n)!)
-/// (A&S 9.1.10), summed in one loop: each term of J_n is
-/// (−x²/4)/(m(m + n)) times the last, the terms of every J_n fall
-/// relatively at least as fast as J_0's, and the sums stop when J_0's term
-/// is below 1e-18 (|J_n| ≤ 1); for |x| ≤ 2π that is by m = 30.
-pub fn bessel_j_upto_4(x: f64) -> [f64; WEIGHT_HARMONICS + 1] {
-    let h = 0.5 * x;
-    let mut term = [1.0; WEIGHT_HARMONICS + 1];
-    for n in 1..=WEIGHT_HARMONICS {
-        term[n] = term[n - 1] * h / n as f64;
-    }
-    let mut sum = term;
-    let q = -h * h;
-    for m in 1..40u32 {
-        for (n, (t, s)) in term.iter_mut().zip(&mut sum).enumerate() {
-            *t *= q / (m as f64 * (m + n as u32) as f64);
-            *s += *t;
-        }
-        if term[0].abs() < 1e-18 {
-            break;
-        }
-    }
-    sum
-}
-
 /// cos(ϕ̄ + a cos ωt + b sin ωt) = cos(ϕ̄ + R cos(ωt − θ)), R = √(a² + b²):
 /// Re[e^{iϕ̄}·Σ iⁿ J_n(R) e^{in(ωt−θ)}] (Jacobi–Anger, A&S 9.1.42–9.1.45),
 /// to harmonic 4.
 fn jacobi_anger(mean: f64, a: f64, b: f64) -> Weight {
     let r = (a * a + b * b).sqrt();
-    let j = bessel_j_upto_4(r);
+    let j = super::bessel_j::upto_4(r);
     let (sp, cp) = mean.sin_cos();
     // e^{iθ} = (a + ib)/R, and e^{inθ} its powers (1 at R = 0, where the
     // harmonics vanish with J_n(0)).
@@ -396,42 +371,6 @@ mod tests {
             })
             .sum::<f64>()
             / n as f64
-    }
-
-    #[test]
-    fn bessel_series_published_values() {
-        // A&S table 9.1 at x = 1 and 2, and the first zero of J0,
-        // 2.4048255577 (A&S table 9.5); the table gives 10 digits.
-        let published = [
-            (
-                1.0,
-                [
-                    0.7651976866,
-                    0.4400505857,
-                    0.1149034849,
-                    0.0195633540,
-                    0.0024766390,
-                ],
-            ),
-            (
-                2.0,
-                [
-                    0.2238907791,
-                    0.5767248078,
-                    0.3528340286,
-                    0.1289432495,
-                    0.0339957198,
-                ],
-            ),
-        ];
-        for (x, values) in published {
-            let j = bessel_j_upto_4(x);
-            for n in 0..5 {
-                assert!((j[n] - values[n]).abs() < 1e-10, "J{n}({x}) = {}", j[n]);
-            }
-        }
-        assert!(bessel_j_upto_4(2.4048255577)[0].abs() < 1e-10);
-        assert_eq!(bessel_j_upto_4(0.0), [1.0, 0.0, 0.0, 0.0, 0.0]);
     }
 
     #[test]

@@ -30,6 +30,7 @@
 //! [`Model::Paper`] is the paper's model, bit for bit: [`wing`] is then
 //! `Wing::new` and [`analyse`] is `wingbeat::analyse`.
 
+pub mod bessel_j;
 mod complex;
 mod cycle;
 pub mod finite_amplitude;
