@@ -60,11 +60,6 @@ pub struct Tethered {
 
 /// Newton steps of [`Tethered::root_angle`] at most.
 const ROOT_STEPS: usize = 30;
-/// Cells of ±π/2 searched for the lift cubic's roots where Newton's method
-/// fails (a cell that holds two roots, both next to the cubic's extremum,
-/// shows no sign change: there the lift is at the edge of the cubic's
-/// reach, within 0.05 rad of its largest).
-const SCAN_CELLS: usize = 64;
 
 impl Tethered {
     /// Set up on `wing` with its modes' constants `modes` for dimensionless
@@ -215,10 +210,10 @@ impl Tethered {
 /// The root angle a [rad] at which the mean lift ℓ0 + ℓ1·a + ℓ2·a² + ℓ3·a³
 /// (`l` = [ℓ0, ℓ1, ℓ2, ℓ3], [ρSv²] per power of a) is `lift` [ρSv²]:
 /// Newton's method from `guess` [rad]; where that fails (a step not
-/// finite, no convergence, or a root beyond ±π/2), the cubic's roots on
-/// ±π/2 by its sign changes on a grid, the one nearest `guess` refined in
-/// its bracket; NaN if the cubic has no root within ±π/2 (no root angle
-/// gives the lift: it is beyond the cubic's reach).
+/// finite, no convergence, or a root beyond ±π/2), the root of
+/// [`cubic_roots_in_range`] nearest `guess`; NaN if the cubic has no root
+/// within ±π/2 (no root angle gives the lift: it is beyond the cubic's
+/// reach).
 pub fn cubic_root(l: [f64; 4], lift: f64, guess: f64) -> f64 {
     let mut x = guess;
     for _ in 0..ROOT_STEPS {
@@ -236,20 +231,125 @@ pub fn cubic_root(l: [f64; 4], lift: f64, guess: f64) -> f64 {
             break;
         }
     }
-    let p = |x: f64| l[0] + x * (l[1] + x * (l[2] + x * l[3])) - lift;
-    let m = crate::lifting_line::ANGLE_MAX;
-    let edge = |k: usize| -m + 2.0 * m * k as f64 / SCAN_CELLS as f64;
-    (0..SCAN_CELLS)
-        .filter(|&k| p(edge(k)) * p(edge(k + 1)) <= 0.0)
-        .filter_map(|k| crate::solve::root(p, edge(k), edge(k + 1), 1e-15))
+    cubic_roots_in_range(l, lift)
+        .into_iter()
+        .flatten()
         .min_by(|x, y| (x - guess).abs().total_cmp(&(y - guess).abs()))
         .unwrap_or(f64::NAN)
+}
+
+/// The roots a [rad] within ±π/2 (`lifting_line::ANGLE_MAX`) of
+/// ℓ0 + ℓ1·a + ℓ2·a² + ℓ3·a³ = `lift` (as in [`cubic_root`]), in
+/// increasing order: the range split at the cubic's stationary points
+/// (the roots of its derivative, by the quadratic formula in its
+/// cancellation-free form), on each piece of which it is monotone, and the
+/// root of each piece whose ends bracket one (the Illinois method, to
+/// 1e-15). Every root is found, two next to an extremum too. A root the
+/// pieces share (at a stationary point) is given once.
+pub fn cubic_roots_in_range(l: [f64; 4], lift: f64) -> [Option<f64>; 3] {
+    let p = |x: f64| l[0] + x * (l[1] + x * (l[2] + x * l[3])) - lift;
+    let m = crate::lifting_line::ANGLE_MAX;
+    // p'(x) = 3ℓ3·x² + 2ℓ2·x + ℓ1: its real roots inside (−m, m).
+    let (a, b, c) = (3.0 * l[3], 2.0 * l[2], l[1]);
+    let mut stationary = [f64::NAN; 2];
+    if a != 0.0 {
+        let disc = b * b - 4.0 * a * c;
+        if disc > 0.0 {
+            let q = -0.5 * (b + b.signum() * disc.sqrt());
+            stationary = [q / a, if q != 0.0 { c / q } else { f64::NAN }];
+        }
+    } else if b != 0.0 {
+        stationary[0] = -c / b;
+    }
+    // −m, the stationary points inside in order, m.
+    let mut ends = [-m, m, m, m];
+    let (mut s0, mut s1) = (stationary[0], stationary[1]);
+    if s1 < s0 {
+        (s0, s1) = (s1, s0);
+    }
+    let mut n = 1;
+    for s in [s0, s1] {
+        if s.abs() < m {
+            ends[n] = s;
+            n += 1;
+        }
+    }
+    ends[n] = m;
+    let mut roots = [None; 3];
+    let mut found = 0;
+    for w in ends[..=n].windows(2) {
+        if let Some(r) = crate::solve::root(p, w[0], w[1], 1e-15) {
+            if found == 0 || roots[found - 1] != Some(r) {
+                roots[found] = Some(r);
+                found += 1;
+            }
+        }
+    }
+    roots
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::corrections::cycle::analyse_corrected;
+
+    /// ℓ of k·(a − r0)(a − r1)(a − r2) + lift.
+    fn cubic_with_roots(k: f64, r: [f64; 3], lift: f64) -> [f64; 4] {
+        let [r0, r1, r2] = r;
+        [
+            lift - k * r0 * r1 * r2,
+            k * (r0 * r1 + r0 * r2 + r1 * r2),
+            -k * (r0 + r1 + r2),
+            k,
+        ]
+    }
+
+    #[test]
+    fn cubic_roots_are_all_found() {
+        // Three roots in range, in order, and the one nearest each guess
+        // (to 1e-14: the Illinois method's 1e-15 and the coefficients'
+        // rounding).
+        let r = [-1.2, 0.1, 1.0];
+        let l = cubic_with_roots(-0.7, r, 0.4);
+        let found = cubic_roots_in_range(l, 0.4);
+        for (x, want) in found.iter().zip(r) {
+            assert!((x.unwrap() - want).abs() < 1e-14, "{found:?}");
+        }
+        for (guess, want) in [(-1.5, -1.2), (0.3, 0.1), (1.5, 1.0)] {
+            assert!((cubic_root(l, 0.4, guess) - want).abs() < 1e-14);
+        }
+        // Two roots 2e-3 apart next to the minimum at 0.5, inside one cell
+        // of a 64-cell scan of ±π/2 (0.049 wide), which sees no sign change
+        // there: both found, to 1e-13 (the cubic's rounding, about 1e-15 of
+        // its terms of about 10, over its slope there, 0.08).
+        let close = cubic_with_roots(-1.0, [0.499, 0.501, 40.0], 0.0);
+        let found = cubic_roots_in_range(close, 0.0);
+        assert!((found[0].unwrap() - 0.499).abs() < 1e-13, "{found:?}");
+        assert!((found[1].unwrap() - 0.501).abs() < 1e-13, "{found:?}");
+        assert_eq!(found[2], None);
+        // Newton's method from the minimum steps to the root at 40, beyond
+        // ±π/2; the fallback finds the pair.
+        let near = cubic_root(close, 0.0, 0.5);
+        assert!(
+            (near - 0.499).abs() < 1e-13 || (near - 0.501).abs() < 1e-13,
+            "{near}"
+        );
+        // Beyond the cubic's reach on ±π/2 (its least value there is
+        // about −4e-5, at 0.5): none, and NaN from any guess.
+        assert_eq!(cubic_roots_in_range(close, -1.0), [None; 3]);
+        assert!(cubic_root(close, -1.0, 0.5).is_nan());
+        // A quadratic (ℓ3 = 0) with its two roots, and a line.
+        let quadratic = [1.0, 0.0, -4.0, 0.0];
+        let found = cubic_roots_in_range(quadratic, 0.0);
+        assert!((found[0].unwrap() + 0.5).abs() < 1e-15 && (found[1].unwrap() - 0.5).abs() < 1e-15);
+        assert_eq!(found[2], None);
+        let line = cubic_roots_in_range([0.3, 2.0, 0.0, 0.0], 0.0);
+        assert!((line[0].unwrap() + 0.15).abs() < 1e-15 && line[1].is_none());
+        // A root at a stationary point (a²·(a − 1.4): the double root 0,
+        // exact, ends two pieces) is given once.
+        let found = cubic_roots_in_range([0.0, 0.0, -1.4, 1.0], 0.0);
+        assert_eq!(found, [Some(0.0), Some(1.4), None]);
+    }
     use crate::wingbeat::Wingbeat;
 
     #[test]
