@@ -27,9 +27,9 @@ import { curvesCsv, curvesJson, saveBlob } from "./downloads.js";
 
 const $ = (sel) => document.querySelector(sel);
 const TWIST_COUNT = 19;
-// The twist study (19 ratios, one envelope each: paper 0.64 ms tethered, 2.4 ms free;
-// corrected 24.5 and 47.5 ms, a task of 4 ratios 3.6 and 6.3 ms; make bench on
-// 2026-12-16 22:22 UTC) does not depend on the airspeed of the wingbeat plots: it runs
+// The twist study (19 ratios, one envelope each: paper 0.65 ms tethered, 2.4 ms free;
+// corrected 24.9 and 47.0 ms, a task of 4 ratios 3.5 and 6.3 ms; make bench on
+// 2026-12-16 22:48 UTC) does not depend on the airspeed of the wingbeat plots: it runs
 // once the input has been quiet this long, TWIST_CHUNK ratios to a task, yielding to
 // input between tasks.
 const TWIST_QUIET_MS = { tethered: 120, free: 250 };
