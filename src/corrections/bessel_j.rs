@@ -5,8 +5,8 @@
 /// WEIGHT_HARMONICS`).
 const ORDERS: usize = super::finite_amplitude::WEIGHT_HARMONICS + 1;
 
-/// J_0(x)…J_4(x): below |x| = [`RECURRENCE_FROM`] by their power series
-/// ([`series`] of orders 0…4), above it J_3 and J_4 by theirs and
+/// J_0(x)…J_4(x): below |x| = 0.25 (`RECURRENCE_FROM`) by their power
+/// series (`series`, orders 0…4), above it J_3 and J_4 by theirs and
 /// J_2, J_1, J_0 by the recurrence J_{n−1} = (2n/x)·J_n − J_{n+1}
 /// (A&S 9.1.27), which is stable downwards (J_n is the minimal solution
 /// for n > |x|, and for n ≤ |x| the factors 2n/x are at most 2): the
