@@ -177,6 +177,13 @@ fn dot(a: &[f64; BASIS], b: &[f64; BASIS]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
+/// Σ_p x_p·y_p over the coefficients of two signals in the basis 1,
+/// cos ωt, sin ωt, cos 2ωt, sin 2ωt: a linear form's coefficients (such as
+/// [`WeightForm::mean_weights`]) applied to a signal.
+pub(super) fn coefficient_dot(x: &Signal, y: &Signal) -> f64 {
+    dot(&coefficients(x), &coefficients(y))
+}
+
 /// The product of two signals, truncated to [`HARMONICS`] harmonics: exact
 /// in its mean and harmonics up to 2 when the factors have first harmonics
 /// only (their product has two), and for a product of three such signals

@@ -4,7 +4,7 @@
 
 use std::f64::consts::PI;
 
-use super::super::finite_amplitude::{self, product, Weight, WeightForm};
+use super::super::finite_amplitude::{self, coefficient_dot as dot, product, Weight, WeightForm};
 use super::super::oscillating_wake;
 use super::super::pitch_rate;
 use super::super::shed_wake::{self, LAGGED_MODES};
@@ -27,11 +27,8 @@ pub(in crate::corrections) struct Core {
     /// (ϕ', h') and α over (α0, α1), both halves of the symmetric matrix
     /// [ρSv³] (its only entries: `lifting_line::build_forms`).
     power: [[f64; 2]; 2],
-    /// Per lagged mode: A_n, c_n, I_1n and the shapes of y⁰…y³.
-    modes: [(f64, f64, f64, [f64; 4]); LAGGED_MODES],
-    /// Per lagged mode: the pitch-rate shapes of sinθ and sinθ·|y|
-    /// (`pitch_rate::shape`).
-    pitch_shapes: [[f64; 2]; LAGGED_MODES],
+    /// The lagged modes' constants of the wing.
+    modes: Modes,
     finite_amplitude: bool,
     pitch_rate: bool,
 }
@@ -94,7 +91,8 @@ pub(in crate::corrections) struct Parts {
 pub struct Modes {
     /// Per lagged mode: A_n, c_n, I_1n and the shapes of y⁰…y³.
     constants: [(f64, f64, f64, [f64; 4]); LAGGED_MODES],
-    /// Per lagged mode: the pitch-rate shapes of sinθ and sinθ·|y|.
+    /// Per lagged mode: the pitch-rate shapes of sinθ and sinθ·|y|
+    /// (`pitch_rate::shape`).
     pitch_shapes: [[f64; 2]; LAGGED_MODES],
 }
 
@@ -156,8 +154,7 @@ impl Core {
                 [d[ALPHA1][ALPHA0], d[ALPHA1][ALPHA1]],
             ],
             power,
-            modes: modes.constants,
-            pitch_shapes: modes.pitch_shapes,
+            modes: *modes,
             finite_amplitude: c.finite_amplitude,
             pitch_rate: c.pitch_rate,
         }
@@ -173,18 +170,18 @@ impl Core {
     ) -> ([Signal; LAGGED_MODES], [Signal; LAGGED_MODES]) {
         let linear: [Signal; LAGGED_MODES] = std::array::from_fn(|m| {
             let delta_n1 = if m == 0 { 1.0 } else { 0.0 };
-            u[var::ALPHA0].combine(delta_n1, &u[var::ALPHA1], self.modes[m].1)
+            u[var::ALPHA0].combine(delta_n1, &u[var::ALPHA1], self.modes.constants[m].1)
         });
         let drive = std::array::from_fn(|m| {
             let mut d = linear[m];
             if let Some(e) = &extra.angle {
                 for (k, term) in e.iter().enumerate() {
-                    d = d.combine(1.0, term, self.modes[m].3[k]);
+                    d = d.combine(1.0, term, self.modes.constants[m].3[k]);
                 }
             }
             if let Some(p) = &extra.pitch {
                 for (k, term) in p.iter().enumerate() {
-                    d = d.combine(1.0, term, self.pitch_shapes[m][k]);
+                    d = d.combine(1.0, term, self.modes.pitch_shapes[m][k]);
                 }
             }
             d
@@ -197,7 +194,7 @@ impl Core {
     /// it (x(t) = Re[(c − i s)e^{ijωt}] for harmonic j).
     fn response(&self, drive: &[Signal; LAGGED_MODES]) -> [Signal; LAGGED_MODES] {
         let mut a: [Signal; LAGGED_MODES] =
-            std::array::from_fn(|m| drive[m].combine(self.modes[m].0, &drive[m], 0.0));
+            std::array::from_fn(|m| drive[m].combine(self.modes.constants[m].0, &drive[m], 0.0));
         if let Some(k) = &self.lag {
             for (j, kj) in k.iter().enumerate() {
                 for (m, am) in a.iter_mut().enumerate() {
@@ -249,7 +246,7 @@ impl Core {
         let h = self.half_a * PI;
         let weight = w.mean_weights();
         let mut l = [Signal::default(); LAGGED_MODES];
-        let a1 = self.modes[0].0;
+        let a1 = self.modes.constants[0].0;
         l[0] = weight.combine(h * a1, &weight, 0.0);
         if let Some(k) = &self.lag {
             for (n, ln) in l.iter_mut().enumerate() {
@@ -303,7 +300,8 @@ impl Core {
             }
             c
         };
-        let shapes: [Signal; 4] = std::array::from_fn(|k| weighted(&|m| self.modes[m].3[k]));
+        let shapes: [Signal; 4] =
+            std::array::from_fn(|k| weighted(&|m| self.modes.constants[m].3[k]));
         let (alpha0, alpha1) = (kin.alpha0(), kin.alpha1());
         let mut lift = [
             dot(&shapes[0], &alpha0) + dot(&shapes[1], &alpha1),
@@ -313,7 +311,7 @@ impl Core {
         ];
         if let Some(terms) = pitch {
             for (k, term) in terms.iter().enumerate() {
-                lift[0] += dot(&weighted(&|m| self.pitch_shapes[m][k]), term);
+                lift[0] += dot(&weighted(&|m| self.modes.pitch_shapes[m][k]), term);
             }
         }
         let Some(t) = twist else {
@@ -381,7 +379,7 @@ impl Core {
         let response = self.response(&drives);
         for m in 0..LAGGED_MODES {
             let n = 2 * m + 1;
-            let (an, _, i1n, _) = self.modes[m];
+            let (an, _, i1n, _) = self.modes.constants[m];
             let (linear, drive, a) = (linears[m], drives[m], response[m]);
             if m == 0 {
                 lift = self.half_a * PI * w.mean(&a);
@@ -399,7 +397,7 @@ impl Core {
                     WeightForm::mean_with(&a, &wa),
                 );
                 // ⟨(A_n·(δ_n1·α0 + c_n·α1))²·w⟩.
-                let cn = self.modes[m].1;
+                let cn = self.modes.constants[m].1;
                 let qs_qs = an
                     * an
                     * (delta_n1 * delta_n1 * gram[0]
@@ -454,11 +452,4 @@ impl Core {
 /// for the drives `drive` [ρSv²].
 fn lift_by_covector(l: &[Signal; LAGGED_MODES], drive: &[Signal; LAGGED_MODES]) -> f64 {
     l.iter().zip(drive).map(|(l, d)| dot(l, d)).sum()
-}
-
-/// Σ_p l_p·d_p over the coefficients (mean, cosines, sines) of two signals.
-fn dot(l: &Signal, d: &Signal) -> f64 {
-    l.mean * d.mean
-        + l.cos.iter().zip(&d.cos).map(|(a, b)| a * b).sum::<f64>()
-        + l.sin.iter().zip(&d.sin).map(|(a, b)| a * b).sum::<f64>()
 }
