@@ -214,13 +214,19 @@ pub fn trailing_operator(nu: f64, wake: OuterWake) -> Matrix {
 
 /// N(jω) of harmonics j = 1 and 2 of the wingbeat at frequency ω [-]
 /// (ν = jω: time in s/v and y in semispans, as the wingbeat's), with the
-/// streamwise wake alone if `streamwise`.
+/// streamwise wake alone if `streamwise`: symmetric, as the lag matrices
+/// that take them need (`shed_wake::lag_matrices`).
 pub fn harmonic_operators(omega: f64, streamwise: bool) -> [Matrix; 2] {
     if streamwise {
-        // Tabulated once (`streamwise_table`): N depends on ν alone.
+        // Tabulated once (`streamwise_table`): N depends on ν alone, and
+        // the table holds its upper triangle.
         return [1.0, 2.0].map(|j| super::streamwise_table::operator(j * omega));
     }
+    // This quadrature is symmetric only to about 1e-6 of the entries (its
+    // error: the streamwise fine rule by the same quadrature is symmetric
+    // to rounding): its symmetric part.
     operators_with::<OUTER, INNER, KERNEL_POINTS>(omega.abs(), OuterWake::Sclavounos)
+        .map(|n| std::array::from_fn(|i| std::array::from_fn(|k| (n[i][k] + n[k][i]).scale(0.5))))
 }
 
 /// Eq. N at ν = ω and 2ω [-] with P outer midpoint points, Q inner
@@ -425,6 +431,24 @@ mod tests {
         let n11 = |nu: f64| trailing_operator(nu, OuterWake::Sclavounos)[0][0].abs();
         let (a, b, c) = (n11(1.0), n11(10.0), n11(100.0));
         assert!(a > b && b > c && c < 0.1, "{a} {b} {c}");
+    }
+
+    #[test]
+    fn harmonic_operators_are_symmetric() {
+        // The lag matrices read the upper triangle alone
+        // (`complex::invert_symmetric`): both outer wakes' operators must be
+        // symmetric, exactly (the Sclavounos quadrature's lower triangle
+        // differs from its upper by about 1e-6 of the entries before its
+        // symmetric part is taken).
+        for omega in [0.1, 1.2, 3.0] {
+            for streamwise in [false, true] {
+                for n in harmonic_operators(omega, streamwise) {
+                    let transposed: Matrix =
+                        std::array::from_fn(|i| std::array::from_fn(|k| n[k][i]));
+                    assert_eq!(n, transposed, "ω = {omega}, {streamwise}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -113,17 +113,15 @@ fn lag_matrices_with<const J: usize>(
     };
     let mut out = [[[Complex::default(); LAGGED_MODES]; LAGGED_MODES]; J];
     for (j, (g, o)) in gs.iter().zip(out.iter_mut()).enumerate() {
+        // The upper triangle that `invert_symmetric` reads (G's, and the
+        // trailing wake's operator's: Prandtl's diag(n), the stored
+        // streamwise N and `harmonic_operators`' Sclavounos N are
+        // symmetric).
         let t = trailing.map_or_else(prandtl, |t| t[j]);
-        // The upper triangle that `invert_symmetric` reads: G's, and the
-        // symmetric part of the trailing wake's operator (Prandtl's diag(n)
-        // and the stored streamwise N are symmetric, so it is theirs bit
-        // for bit; Sclavounos' N by quadrature is symmetric only to about
-        // 1e-6 of its entries).
         let mut mat = [[Complex::default(); LAGGED_MODES]; LAGGED_MODES];
         for m in 0..LAGGED_MODES {
             for n in m..LAGGED_MODES {
-                let trailing = (t[m][n] + t[n][m]).scale(0.5);
-                mat[m][n] = g[m][n].scale(0.5 * series_aspect) + trailing;
+                mat[m][n] = g[m][n].scale(0.5 * series_aspect) + t[m][n];
             }
         }
         *o = super::complex::invert_symmetric(mat);
