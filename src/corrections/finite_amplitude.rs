@@ -181,7 +181,11 @@ fn dot(a: &[f64; BASIS], b: &[f64; BASIS]) -> f64 {
 /// cos ωt, sin ωt, cos 2ωt, sin 2ωt: a linear form's coefficients (such as
 /// [`WeightForm::mean_weights`]) applied to a signal.
 pub(super) fn coefficient_dot(x: &Signal, y: &Signal) -> f64 {
-    dot(&coefficients(x), &coefficients(y))
+    // Summed by kind rather than through `coefficients`' arrays: the same
+    // terms, and 0.4 % less corrected tethered work (callgrind).
+    x.mean * y.mean
+        + x.cos.iter().zip(&y.cos).map(|(a, b)| a * b).sum::<f64>()
+        + x.sin.iter().zip(&y.sin).map(|(a, b)| a * b).sum::<f64>()
 }
 
 /// The product of two signals, truncated to [`HARMONICS`] harmonics: exact
