@@ -64,6 +64,11 @@ impl Flight {
         // bracket's steps of the quasi-steady amplitude, where the bracket
         // looks first; beyond, the bracket decides.
         let near = |phi: f64| quasi_steady.map_or(true, |p| phi <= BRACKET_GROWTH * p);
+        // The body's system at ω, once for every cycle of the corrected
+        // trim where it does not depend on the wingbeat
+        // (`Flight::fixed_response`).
+        let system = setup.and_then(|_| self.fixed_response(omega));
+        let system = system.as_ref();
         // Along a grid: lift and thrust together from the last three trims,
         // extrapolated, and the last Jacobian, kept where Φ moved by at most
         // WARM_STEP from the prediction (the same trim continued, not
@@ -71,7 +76,7 @@ impl Flight {
         let last = warm.as_deref().copied().flatten();
         if let (Some(s), Some(TrimStart::Free { mut track, jac })) = (setup, last) {
             if let Some([a, phi]) = track.predict(omega) {
-                let t = self.trim_free_joint(omega, (lift, thrust), [a, phi], s, Some(jac));
+                let t = self.trim_free_joint(omega, (lift, thrust), [a, phi], s, system, Some(jac));
                 let continued = |t: &(f64, f64, wingbeat::Cycle, solve::Jacobian<2>)| {
                     (t.1 / phi - 1.0).abs() <= WARM_STEP && near(t.1)
                 };
@@ -99,7 +104,7 @@ impl Flight {
         let start = std::cell::Cell::new(alpha0);
         let next_start = |a: f64| start.set(if a.is_finite() { a } else { alpha0 });
         let at = |phi: f64| {
-            let (a, c) = self.free_at(omega, start.get(), lift, phi, s);
+            let (a, c) = self.free_at(omega, start.get(), lift, phi, s, system);
             next_start(a);
             (a, c)
         };
@@ -107,7 +112,7 @@ impl Flight {
         // (the trim's whole cycle is analysed once, at the root): NaN where
         // no root angle gives the lift.
         let excess = |phi: f64| {
-            let (a, m) = self.free_means_at(omega, start.get(), lift, phi, s);
+            let (a, m) = self.free_means_at(omega, start.get(), lift, phi, s, system);
             next_start(a);
             if a.is_nan() {
                 f64::NAN
@@ -129,7 +134,7 @@ impl Flight {
         };
         // Lift and thrust together from (α0, the fit's Φ); the secant on Φ
         // below, with a root-angle solve at each Φ, where that fails.
-        let t = self.trim_free_joint(omega, (lift, thrust), [alpha0, phi], s, None);
+        let t = self.trim_free_joint(omega, (lift, thrust), [alpha0, phi], s, system, None);
         if let Some((a, phi, c, jac)) = t.filter(|t| near(t.1)) {
             if let Some(w) = warm {
                 let mut track = Track::default();
@@ -209,10 +214,10 @@ impl Flight {
         (lift, thrust): (f64, f64),
         [alpha0, phi0]: [f64; 2],
         setup: &corrections::Setup,
+        system: Option<&crate::free_flight::BodyResponse>,
         jac: Option<solve::Jacobian<2>>,
     ) -> Option<(f64, f64, wingbeat::Cycle, solve::Jacobian<2>)> {
         let last = std::cell::RefCell::new(None);
-        let system = self.fixed_response(omega);
         let residual = |[a, phi]: [f64; 2]| {
             let in_range = phi > 0.0
                 && phi <= wingbeat::FLAP_AMPLITUDE_MAX
@@ -220,7 +225,7 @@ impl Flight {
             if !in_range {
                 return None;
             }
-            let kin = self.flown_using(omega, a, phi, system.as_ref());
+            let kin = self.flown_using(omega, a, phi, system);
             let w = setup.weight(&kin.flap_angle);
             let m = setup.means_weighted(&self.wing, &kin, &w);
             *last.borrow_mut() = Some((a, phi, kin, w));

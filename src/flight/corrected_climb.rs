@@ -33,6 +33,7 @@ use super::climb::{Climb, Extrapolate, Limit, Track};
 use super::corrected::checked_root_angle;
 use super::{Flight, Mode};
 use crate::corrections::{self, tethered::Tethered, Setup};
+use crate::free_flight::BodyResponse;
 use crate::solve::{self, Jacobian};
 use crate::wingbeat::FLAP_AMPLITUDE_MAX;
 
@@ -53,6 +54,10 @@ pub(super) struct AtSpeed<'a> {
     tethered: Option<Tethered>,
     /// The cycle set-up at this speed's ω (free mode).
     setup: Option<Setup>,
+    /// The body's system at ω where it does not depend on the wingbeat
+    /// (free mode, `Flight::fixed_response`; boxed, so that the paper
+    /// model's `None` of an `AtSpeed` stays small to move).
+    system: Option<Box<BodyResponse>>,
     /// The last root angle, to start the next root-angle solve from [rad].
     guess: Cell<f64>,
 }
@@ -143,6 +148,7 @@ impl<'a> AtSpeed<'a> {
             omega,
             tethered,
             setup,
+            system: flight.fixed_response(omega).map(Box::new),
             guess: Cell::new(f64::NAN),
         })
     }
@@ -186,7 +192,14 @@ impl<'a> AtSpeed<'a> {
                 (m.thrust, m.power, cl)
             }
             None => {
-                let (a, m) = f.free_means_at(self.omega, start, lift, phi, self.setup.as_ref()?);
+                let (a, m) = f.free_means_at(
+                    self.omega,
+                    start,
+                    lift,
+                    phi,
+                    self.setup.as_ref()?,
+                    self.system.as_deref(),
+                );
                 checked_root_angle(a).ok()?;
                 self.guess.set(a);
                 (m.thrust, m.power, m.max_section_lift)
@@ -235,7 +248,8 @@ impl<'a> AtSpeed<'a> {
                 let Some(setup) = self.setup.as_ref() else {
                     return false;
                 };
-                let (_, m) = f.free_means_at(self.omega, alpha0, lift, 0.0, setup);
+                let (_, m) =
+                    f.free_means_at(self.omega, alpha0, lift, 0.0, setup, self.system.as_deref());
                 m.thrust < thrust
                     || f.fitted_amplitude(self.omega, alpha0, thrust, Some(setup))
                         .is_ok()
@@ -262,14 +276,13 @@ impl<'a> AtSpeed<'a> {
                 } else {
                     f.mean_alpha0(f.requirements(self.v, x.g).0)
                 };
-                let system = f.fixed_response(self.omega);
                 let residual = |[g, a, phi]: [f64; 3]| {
                     if !(g_ok(g) && phi > 0.0 && phi <= FLAP_AMPLITUDE_MAX) {
                         return None;
                     }
                     checked_root_angle(a).ok()?;
                     let (lift, thrust) = f.requirements(self.v, g);
-                    let kin = f.flown_using(self.omega, a, phi, system.as_ref());
+                    let kin = f.flown_using(self.omega, a, phi, self.system.as_deref());
                     let m = setup.means_weighted(&f.wing, &kin, &setup.weight(&kin.flap_angle));
                     let s = self.state_of(m.thrust - thrust, m.power, m.max_section_lift)?;
                     last.set(Some(s));

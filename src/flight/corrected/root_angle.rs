@@ -3,6 +3,7 @@
 
 use crate::corrections;
 use crate::flight::Flight;
+use crate::free_flight::BodyResponse;
 use crate::solve;
 use crate::wingbeat;
 
@@ -10,9 +11,9 @@ impl Flight {
     /// The root angle ᾱ_g0 [rad] at which the corrected model's mean lift
     /// is `lift` [ρSv²] with flap amplitude Φ [rad] (by
     /// [`Flight::free_root_angle`]), and the cycle there, with `setup` (the
-    /// model's set-up at ω), starting from ᾱ_g0 = `alpha0` [rad]; NaN
-    /// where no root angle gives the lift (the cycle is then at the last
-    /// angle tried).
+    /// model's set-up at ω) and `system` (`Flight::fixed_response` at ω),
+    /// starting from ᾱ_g0 = `alpha0` [rad]; NaN where no root angle gives
+    /// the lift (the cycle is then at the last angle tried).
     pub(in crate::flight) fn free_at(
         &self,
         omega: f64,
@@ -20,8 +21,9 @@ impl Flight {
         lift: f64,
         phi: f64,
         setup: &corrections::Setup,
+        system: Option<&BodyResponse>,
     ) -> (f64, wingbeat::Cycle) {
-        let r = self.free_root_angle(omega, alpha0, lift, phi, setup);
+        let r = self.free_root_angle(omega, alpha0, lift, phi, setup, system);
         let cycle = setup.analyse_weighted(&self.wing, &r.kin, &r.weight);
         (r.checked(cycle.mean.lift, lift), cycle)
     }
@@ -36,8 +38,9 @@ impl Flight {
         lift: f64,
         phi: f64,
         setup: &corrections::Setup,
+        system: Option<&BodyResponse>,
     ) -> (f64, corrections::CycleMeans) {
-        let r = self.free_root_angle(omega, alpha0, lift, phi, setup);
+        let r = self.free_root_angle(omega, alpha0, lift, phi, setup, system);
         let m = setup.means_weighted(&self.wing, &r.kin, &r.weight);
         (r.checked(m.lift, lift), m)
     }
@@ -55,8 +58,9 @@ impl Flight {
         lift: f64,
         phi: f64,
         s: &corrections::Setup,
+        system: Option<&BodyResponse>,
     ) -> FreeRoot {
-        let kin = |a: f64| self.flown(omega, a, phi);
+        let kin = |a: f64| self.flown_using(omega, a, phi, system);
         let k0 = kin(alpha0);
         // Where the body's response does not depend on the mean root
         // angle, the flown kinematics at another angle are these with the
