@@ -55,9 +55,8 @@ pub(super) struct AtSpeed<'a> {
     /// The cycle set-up at this speed's ω (free mode).
     setup: Option<Setup>,
     /// The body's system at ω where it does not depend on the wingbeat
-    /// (free mode, `Flight::fixed_response`; boxed, so that the paper
-    /// model's `None` of an `AtSpeed` stays small to move).
-    system: Option<Box<BodyResponse>>,
+    /// (free mode, `Flight::fixed_response`).
+    system: Option<BodyResponse>,
     /// The last root angle, to start the next root-angle solve from [rad].
     guess: Cell<f64>,
 }
@@ -132,25 +131,29 @@ type Points = Track<Point>;
 impl<'a> AtSpeed<'a> {
     /// The set-up at speed v [m/s] (None for the quadratic models, which
     /// need none).
+    #[inline]
     pub(super) fn new(flight: &'a Flight, v: f64) -> Option<AtSpeed<'a>> {
-        if flight.model.is_quadratic() {
-            return None;
-        }
+        (!flight.model.is_quadratic()).then(|| AtSpeed::build(flight, v))
+    }
+
+    /// [`AtSpeed::new`] for a model that needs a set-up (kept apart, so
+    /// that the quadratic models' test is inlined at the callers).
+    fn build(flight: &'a Flight, v: f64) -> AtSpeed<'a> {
         let omega = flight.omega(v);
         let tethered = flight.corrected_tethered(v);
         let setup = match flight.mode {
             Mode::Free => corrections::setup(&flight.wing, &flight.modes, omega, flight.model),
             Mode::Tethered => None,
         };
-        Some(AtSpeed {
+        AtSpeed {
             flight,
             v,
             omega,
             tethered,
             setup,
-            system: flight.fixed_response(omega).map(Box::new),
+            system: flight.fixed_response(omega),
             guess: Cell::new(f64::NAN),
-        })
+        }
     }
 
     /// The tethered closed form, if in tethered mode.
@@ -198,7 +201,7 @@ impl<'a> AtSpeed<'a> {
                     lift,
                     phi,
                     self.setup.as_ref()?,
-                    self.system.as_deref(),
+                    self.system.as_ref(),
                 );
                 checked_root_angle(a).ok()?;
                 self.guess.set(a);
@@ -249,7 +252,7 @@ impl<'a> AtSpeed<'a> {
                     return false;
                 };
                 let (_, m) =
-                    f.free_means_at(self.omega, alpha0, lift, 0.0, setup, self.system.as_deref());
+                    f.free_means_at(self.omega, alpha0, lift, 0.0, setup, self.system.as_ref());
                 m.thrust < thrust
                     || f.fitted_amplitude(self.omega, alpha0, thrust, Some(setup))
                         .is_ok()
@@ -282,7 +285,7 @@ impl<'a> AtSpeed<'a> {
                     }
                     checked_root_angle(a).ok()?;
                     let (lift, thrust) = f.requirements(self.v, g);
-                    let kin = f.flown_using(self.omega, a, phi, self.system.as_deref());
+                    let kin = f.flown_using(self.omega, a, phi, self.system.as_ref());
                     let m = setup.means_weighted(&f.wing, &kin, &setup.weight(&kin.flap_angle));
                     let s = self.state_of(m.thrust - thrust, m.power, m.max_section_lift)?;
                     last.set(Some(s));
