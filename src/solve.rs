@@ -118,7 +118,14 @@ pub fn newton(f: impl Fn(f64) -> (f64, f64), mut a: f64, mut b: f64, x0: f64, to
 /// sections alone take 24. A tolerance below √ε ≈ 1e-8 buys little (f
 /// then changes by rounding only) and costs evaluations. Infinite values
 /// (no trim there) only ever take golden-section steps.
-pub fn minimise(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, tol: f64) -> f64 {
+pub fn minimise(f: impl FnMut(f64) -> f64, a: f64, b: f64, tol: f64) -> f64 {
+    minimise_with_value(f, a, b, tol).0
+}
+
+/// [`minimise`] and f at the minimiser it returns, the best point it
+/// evaluated (the last of equal values: it moves to a point no worse),
+/// without evaluating it again.
+pub fn minimise_with_value(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, tol: f64) -> (f64, f64) {
     const GOLDEN: f64 = 0.381_966_011_250_105_1; // (3 − √5)/2
     let (mut a, mut b) = (a.min(b), a.max(b));
     let mut x = a + GOLDEN * (b - a);
@@ -191,7 +198,7 @@ pub fn minimise(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, tol: f64) -> f64 
             }
         }
     }
-    x
+    (x, fx)
 }
 
 /// Minimise `f` by a scan of `grid`, then [`minimise`] between the
@@ -209,7 +216,7 @@ pub fn minimise_on_grid(grid: &[f64], f: impl Fn(f64) -> f64, tol: f64) -> Optio
 pub fn minimise_on_values(
     grid: &[f64],
     values: &[f64],
-    mut f: impl FnMut(f64) -> f64,
+    f: impl FnMut(f64) -> f64,
     tol: f64,
 ) -> Option<f64> {
     let (k, best) = values
@@ -221,23 +228,7 @@ pub fn minimise_on_values(
     }
     let lo = grid[k.saturating_sub(1)];
     let hi = grid[(k + 1).min(grid.len() - 1)];
-    // The minimiser returns the best point it evaluated (the last of equal
-    // values, as it moves to a point no worse): its value is kept rather
-    // than evaluated again.
-    let mut seen = (f64::NAN, f64::INFINITY);
-    let x = minimise(
-        |v| {
-            let y = f(v);
-            if y <= seen.1 {
-                seen = (v, y);
-            }
-            y
-        },
-        lo,
-        hi,
-        tol,
-    );
-    let fx = if x == seen.0 { seen.1 } else { f(x) };
+    let (x, fx) = minimise_with_value(f, lo, hi, tol);
     Some(if fx.is_finite() { x } else { grid[k] })
 }
 
@@ -458,6 +449,9 @@ mod tests {
         let n = calls.replace(0);
         assert_eq!(m, minimise(f, 0.5, 1.1, 1e-8));
         assert_eq!(calls.get(), n);
+        // The value at the minimiser, as Brent's method kept it, is f there.
+        let (x, fx) = minimise_with_value(f, 0.5, 1.1, 1e-8);
+        assert_eq!((x, fx), (m, f(m)));
     }
 
     #[test]

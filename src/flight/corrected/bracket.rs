@@ -57,24 +57,24 @@ pub(super) fn bracketed_amplitude(
             // The largest excess on the hump: first to HUMP_COARSE in Φ,
             // which fixes it to about ½f''·(10⁻³Φ)², some 10⁻⁶ of the
             // need; to 10⁻⁶ only where that is within HUMP_MARGIN of the
-            // need of a positive excess. Brent's minimiser returns the best
-            // point it evaluated, whose excess `best` keeps.
-            let mut best = f64::NEG_INFINITY;
-            let mut top_of = |tol: f64, best: &mut f64| {
-                let mut neg = |p: f64| {
+            // need of a positive excess. Brent's minimiser gives the
+            // excess at the best point it evaluated (−∞ if none gives the
+            // lift).
+            let mut top_of = |tol: f64| {
+                let neg = |p: f64| {
                     let e = excess(p);
                     if e.is_nan() {
                         f64::INFINITY
                     } else {
-                        *best = best.max(e);
                         -e
                     }
                 };
-                solve::minimise(&mut neg, before.0, hi, tol)
+                let (top, neg_best) = solve::minimise_with_value(neg, before.0, hi, tol);
+                (top, -neg_best)
             };
-            let mut top = top_of(HUMP_COARSE, &mut best);
+            let (mut top, mut best) = top_of(HUMP_COARSE);
             if best < 0.0 && best >= -HUMP_MARGIN * f0.abs() {
-                top = top_of(1e-6, &mut best);
+                (top, best) = top_of(1e-6);
             }
             if best >= 0.0 {
                 let left = if top > lo.0 { lo.0 } else { before.0 };
