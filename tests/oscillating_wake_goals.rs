@@ -204,6 +204,8 @@ fn oscillating_wake_against_the_stored_vlm() {
     // The set-up's cost per frequency (printed, not asserted: the machine
     // is shared).
     let wing = corrections::wing(8.0, base).expect("A = 8");
+    // The modes' constants once for the wing, as `Flight` builds them.
+    let modes = corrections::Modes::new(&wing);
     for (name, c) in [
         ("STRIP_LAG", Corrections::STRIP_LAG),
         (
@@ -218,7 +220,6 @@ fn oscillating_wake_against_the_stored_vlm() {
         let t = std::time::Instant::now();
         let runs = 200;
         for i in 0..runs {
-            let modes = corrections::Modes::new(&wing);
             let s = corrections::setup(&wing, &modes, 1.0 + 1e-3 * i as f64, Model::Corrected(c));
             std::hint::black_box(s);
         }
