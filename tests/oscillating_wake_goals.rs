@@ -263,10 +263,7 @@ fn held_out_cases() {
                     .into_iter()
                     .enumerate()
                 {
-                    let model = Model::Corrected(c);
-                    let wing = corrections::wing(a, model).expect("valid aspect ratio");
-                    let r = corrections::analyse(&wing, &kin, model);
-                    let m = [r.mean.lift, r.mean.thrust - r.glide_thrust, r.mean.power];
+                    let m = model_three(a, &kin, Model::Corrected(c));
                     let d = goal_differences(m, vlm);
                     for (w, x) in worst[k].iter_mut().zip(d) {
                         *w = w.max(x.abs());
