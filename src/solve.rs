@@ -5,6 +5,9 @@
 //! which a limit becomes active, the speeds where the limits meet, the
 //! minimum of the power curve, the corrected model's trims and climbs).
 
+mod crossing;
+pub use crossing::{minimise_at_crossing, Branched};
+
 /// A root of `f` in [a, b], where f(a) and f(b) differ in sign (or one is
 /// zero): the Illinois variant of regula falsi (Dowell & Jarratt 1971),
 /// which stays in the bracket and converges superlinearly. Stops when the
