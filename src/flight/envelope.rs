@@ -216,9 +216,11 @@ impl Flight {
         {
             if rate >= 0.0 {
                 // The scan's last speed on each side of the best climb
-                // where level flight is not possible brackets each limit
-                // with it; each limit's root search keeps its own trims
-                // to start from.
+                // where level flight is not possible brackets each limit,
+                // with the scan's next speed inward (its margin known)
+                // where that is short of the best climb's, else with the
+                // best climb's speed; each limit's root search keeps its
+                // own trims to start from.
                 let (below, above) = (RefCell::new(None), RefCell::new(None));
                 let margin_below = |v: f64| self.level_margin(v, &mut below.borrow_mut()).0;
                 let margin_above = |v: f64| self.level_margin(v, &mut above.borrow_mut()).0;
@@ -230,17 +232,26 @@ impl Flight {
                 };
                 let below_at = |v: f64| limit_at(v, &below);
                 let above_at = |v: f64| limit_at(v, &above);
+                let known = |i: usize| (speeds[i], margins[i]);
                 min_speed = Some(
                     match (0..SCAN_POINTS).rposition(|i| speeds[i] < v_best && margins[i] < 0.0) {
-                        Some(i) => solve::root(margin_below, speeds[i], v_best, SPEED_TOL)
-                            .map_or_else(|| below_at(v_best), below_at),
+                        Some(i) => if i + 1 < SCAN_POINTS && speeds[i + 1] < v_best {
+                            solve::root_from(margin_below, known(i), known(i + 1), SPEED_TOL)
+                        } else {
+                            solve::root(margin_below, speeds[i], v_best, SPEED_TOL)
+                        }
+                        .map_or_else(|| below_at(v_best), below_at),
                         None => below_at(speeds[0]),
                     },
                 );
                 max_speed = Some(
                     match (0..SCAN_POINTS).position(|i| speeds[i] > v_best && margins[i] < 0.0) {
-                        Some(j) => solve::root(margin_above, v_best, speeds[j], SPEED_TOL)
-                            .map_or_else(|| above_at(v_best), above_at),
+                        Some(j) => if j > 0 && speeds[j - 1] > v_best {
+                            solve::root_from(margin_above, known(j - 1), known(j), SPEED_TOL)
+                        } else {
+                            solve::root(margin_above, v_best, speeds[j], SPEED_TOL)
+                        }
+                        .map_or_else(|| above_at(v_best), above_at),
                         None => above_at(speeds[SCAN_POINTS - 1]),
                     },
                 );
