@@ -477,7 +477,10 @@ mod tests {
                 // needed) and infeasible otherwise (`climb::excess_of`).
                 let excess = |g: f64| match f.excesses(v, g, None) {
                     Ok((p, s)) => p.max(s),
-                    Err(crate::flight::NoTrim::SteeperThanGlide) => -1.0,
+                    Err(
+                        crate::flight::NoTrim::SteeperThanGlide
+                        | crate::flight::NoTrim::SweepThrust,
+                    ) => -1.0,
                     Err(_) => f64::INFINITY,
                 };
                 let (below, above) = (excess(c.angle - d), excess(c.angle + d));

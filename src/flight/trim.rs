@@ -18,6 +18,10 @@ pub enum NoTrim {
     /// Less thrust is needed than the gliding wing gives: a descent steeper
     /// than the glide, where the wings need no flapping.
     SteeperThanGlide,
+    /// The flight needs thrust, and the wings' sweep alone, with no
+    /// flapping (Φ = 0), gives more (in free flight, where the body's
+    /// response to the sweep adds to it): no flap amplitude trims the bird.
+    SweepThrust,
     /// The flap amplitude needed [rad] is beyond π.
     Amplitude(f64),
     /// No mean root angle within ±π/2 gives the corrected model the lift
@@ -39,6 +43,10 @@ impl NoTrim {
             NoTrim::SteeperThanGlide => format!(
                 "{at}: the descent is steeper than the glide, so the wings need no flapping; use a \
                  larger (less negative) climbAngle"
+            ),
+            NoTrim::SweepThrust => format!(
+                "{at}: the sweep alone, with no flapping, gives more thrust than the flight needs, \
+                 so no flap amplitude trims it; use a smaller sweepAmplitude or another sweepPhase"
             ),
             NoTrim::Lift => format!(
                 "{at}: no mean root angle within ±π/2 gives the corrected model the lift needed \
@@ -250,7 +258,9 @@ impl Flight {
             Mode::Free if !self.model.is_quadratic() => {
                 // The corrected model: trims by its cycle analyses.
                 let setup = at.and_then(|a| a.setup());
-                let (a0, phi, c) = self.trim_general(omega, alpha0, lift, thrust, setup, warm)?;
+                let (a0, phi, c) = self
+                    .trim_general(omega, alpha0, lift, thrust, setup, warm)
+                    .map_err(|e| self.sweep_surplus(e, thrust))?;
                 alpha0 = checked_root_angle(a0)?;
                 Cycle {
                     phi,
@@ -266,7 +276,8 @@ impl Flight {
                 let cycle = FreeCycle::new(self, omega, alpha0);
                 let forms = self.wing.forms();
                 let thrust_of = cycle.quadratic(&forms.thrust);
-                let phi = amplitude_for((thrust_of.0, thrust_of.1, thrust_of.2 - thrust))?;
+                let phi = amplitude_for((thrust_of.0, thrust_of.1, thrust_of.2 - thrust))
+                    .map_err(|e| self.sweep_surplus(e, thrust))?;
                 let power = free::at(cycle.quadratic(&forms.power), phi);
                 let mean_thrust = free::at(thrust_of, phi);
                 let (max_section_lift, max_alpha) = cycle.extremes(self, phi);
@@ -294,6 +305,22 @@ impl Flight {
             drag: self.drag(v, self.weight * gamma.cos()),
             max_alpha: c.max_alpha,
         })
+    }
+}
+
+impl Flight {
+    /// A free trim's "steeper than the glide" where the flight needs thrust
+    /// `thrust` > 0 [ρSv²] and the wings sweep: a wing that neither flaps
+    /// nor sweeps gives no thrust (its glide thrust is minus its induced
+    /// drag), so the thrust at Φ = 0 beyond the need is the sweep's
+    /// ([`NoTrim::SweepThrust`]); any other verdict unchanged.
+    fn sweep_surplus(&self, why: NoTrim, thrust: f64) -> NoTrim {
+        match why {
+            NoTrim::SteeperThanGlide if thrust > 0.0 && self.stroke.sweep_amplitude != 0.0 => {
+                NoTrim::SweepThrust
+            }
+            other => other,
+        }
     }
 }
 

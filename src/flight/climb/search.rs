@@ -29,8 +29,16 @@ impl Flight {
         if excess(lo) > 0.0 {
             return None;
         }
-        if excess(GAMMA_MAX) <= 0.0 {
-            return Some(self.limited_climb(v, GAMMA_MAX, Limit::Angle));
+        // The largest angle searched binds where a trim there is within
+        // the limits. Where the sweep alone gives more thrust than even
+        // that climb needs there is no trim at any angle up to it, and
+        // the power of such flight is not known: no climb.
+        match self.excesses(v, GAMMA_MAX, at) {
+            Err(NoTrim::SweepThrust) => return None,
+            e if excess_of(e, g0, GAMMA_MAX) <= 0.0 => {
+                return Some(self.limited_climb(v, GAMMA_MAX, Limit::Angle))
+            }
+            _ => {}
         }
         let g = solve::root(excess, lo, GAMMA_MAX, ANGLE_TOL)?;
         self.classify_root(v, g, at)
@@ -69,18 +77,24 @@ impl Flight {
 
     /// The climb at a root γ of the excess found by a search on full
     /// trims, or None where the root is the jump from gliding (no flapping
-    /// needed, just below) to past a limit or to no trim (just above):
-    /// there even the glide is beyond a limit, or untrimmable (no root
-    /// angle within ±π/2 gives the lift).
+    /// needed, just below), or from the sweep's surplus thrust, to past a
+    /// limit or to no trim (just above): there even the glide is beyond a
+    /// limit, or untrimmable (no root angle within ±π/2 gives the lift).
+    /// None too where the trim just below is past a limit: the excess does
+    /// not change sign there, and the search closed in on an isolated
+    /// failed trim (the corrected free trims, where the sweep's surplus
+    /// thrust meets trims far past the limits, fail at single angles).
     pub(super) fn classify_root(&self, v: f64, g: f64, at: Option<&AtSpeed>) -> Option<Climb> {
         let d = 1e-9 * (1.0 + g.abs());
-        if let Err(NoTrim::SteeperThanGlide) = self.excesses(v, g - d, at) {
-            if !self
-                .excesses(v, g + d, at)
-                .is_ok_and(|(p, s)| p.max(s) <= 1e-6)
+        let within = |(p, s): (f64, f64)| p.max(s) <= 1e-6;
+        match self.excesses(v, g - d, at) {
+            Err(NoTrim::SteeperThanGlide | NoTrim::SweepThrust)
+                if !self.excesses(v, g + d, at).is_ok_and(within) =>
             {
-                return None;
+                return None
             }
+            Ok(below) if !within(below) => return None,
+            _ => {}
         }
         Some(self.classify(v, g, at))
     }
@@ -149,14 +163,106 @@ pub(super) fn root_near(
 /// The larger of the power and stall excesses at γ; where there is no trim,
 /// feasible where the descent is steeper than the glide (no flapping is
 /// needed: the trim says so, or γ is below the glide angle γ0 of the
-/// quasi-steady closed form) and infeasible otherwise (no flap amplitude up
-/// to π will do). The trim's own verdict counts for the corrected model,
+/// quasi-steady closed form) or the sweep alone gives more thrust than
+/// needed (a steeper climb needs more), and infeasible otherwise (no flap
+/// amplitude up to π will do). The trim's own verdict counts for the corrected model,
 /// whose glide is not the closed form's.
 pub(super) fn excess_of(excesses: Result<(f64, f64), NoTrim>, g0: f64, g: f64) -> f64 {
     match excesses {
         Ok((p, s)) => p.max(s),
-        Err(NoTrim::SteeperThanGlide) => -1.0,
+        Err(NoTrim::SteeperThanGlide | NoTrim::SweepThrust) => -1.0,
         Err(_) if g < g0 => -1.0,
         Err(_) => 1.0,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::corrections::{Corrections, Model};
+    use crate::flight::{BirdSpec, Flight, Mode, NoTrim, Stroke};
+    use crate::physiology::BirdType;
+
+    /// A bird of a randomised sweep over realistic sizes and strokes (of
+    /// mass `mass` [kg], span [m] and area [m²]) in free flight with the
+    /// corrected model.
+    fn swept(bird: (BirdType, f64, f64, f64), stroke: Stroke) -> Flight {
+        let (kind, mass, span, area) = bird;
+        let spec = BirdSpec {
+            bird_type: Some(kind),
+            ..BirdSpec::new(mass, span, area)
+        };
+        let bird = spec.resolve(stroke.frequency_hz).unwrap();
+        Flight::new(bird, stroke, 1.225, Mode::Free)
+            .unwrap()
+            .with_model(Model::Corrected(Corrections::ALL))
+            .unwrap()
+    }
+
+    #[test]
+    fn the_sweeps_surplus_thrust_is_no_trim_and_no_climb() {
+        // A 0.55 kg seabird sweeping by 0.24 rad: at 160 m/s the corrected
+        // wing gives with no flapping at all (Φ = 0) 18 times the thrust
+        // that level flight needs (the body's response to the sweep adds
+        // to it), at a power of about 22 kW (measured). That was read as a
+        // descent steeper than the glide, feasible with no power: every
+        // angle up to 1.4 rad passed, and the envelope reported a best
+        // climb of 197 m/s at 200 m/s. The paper's model gives 0.90 m/s
+        // at 12.0 m/s.
+        let stroke = Stroke {
+            frequency_hz: 4.49,
+            twist_ratio: 0.296,
+            mean_twist_gradient: -0.064,
+            mean_flap_angle: 0.157,
+            sweep_amplitude: -0.238,
+            sweep_phase: 0.004,
+        };
+        let f = swept((BirdType::Seabird, 0.546, 1.153, 0.1444), stroke);
+        assert_eq!(f.trim(160.0, 0.0), Err(NoTrim::SweepThrust));
+        assert!(NoTrim::SweepThrust
+            .explain(160.0, 0.0)
+            .contains("smaller sweepAmplitude"));
+        assert_eq!(f.climb(160.0), None);
+        let e = f.envelope();
+        let (lo, hi) = (e.min_speed.unwrap().value, e.max_speed.unwrap().value);
+        let best = e.best_climb.unwrap();
+        assert!(best.rate > 0.0 && best.rate < 2.0, "{best:?}");
+        assert!(best.speed > lo && best.speed < hi, "{best:?} {lo} {hi}");
+        // Without the sweep, less thrust than the glide gives is the glide's
+        // verdict, as before.
+        let still = Flight::new(
+            *f.bird(),
+            Stroke {
+                sweep_amplitude: 0.0,
+                ..stroke
+            },
+            1.225,
+            Mode::Free,
+        )
+        .unwrap()
+        .with_model(f.model())
+        .unwrap();
+        assert_eq!(still.trim(20.0, -1.2), Err(NoTrim::SteeperThanGlide));
+    }
+
+    #[test]
+    fn a_search_closed_on_an_isolated_failed_trim_is_no_climb() {
+        // A 0.22 kg seabird sweeping by 0.27 rad, at 47 m/s: below 1.16 rad
+        // the sweep alone gives more thrust than needed; above, the trims
+        // need 94 times the power available, and at single angles between
+        // them the trim fails (measured). The search closed in on one of
+        // those, where the excess does not change sign, and reported a
+        // climb of 43 m/s limited by the flap amplitude.
+        let stroke = Stroke {
+            frequency_hz: 3.2675,
+            twist_ratio: -0.0846,
+            mean_twist_gradient: 0.189,
+            mean_flap_angle: 0.0,
+            sweep_amplitude: -0.2738,
+            sweep_phase: -0.409,
+        };
+        let f = swept((BirdType::Seabird, 0.2157, 0.888, 0.0550), stroke);
+        for v in [40.0, 47.05, 60.0] {
+            assert_eq!(f.climb(v), None, "{v} m/s");
+        }
     }
 }
