@@ -3,12 +3,11 @@
 //! model's routes; the search on full trims that they fall back to is in
 //! `climb/search.rs`.
 
+mod frozen;
 mod search;
 mod track;
 
 use super::corrected_climb::{AtSpeed, CorrectedStart};
-use super::free::{FreeCycle, Frozen};
-use super::trim::amplitude_for;
 use super::{Flight, Mode};
 use crate::solve;
 use crate::wingbeat;
@@ -311,67 +310,6 @@ impl Flight {
             self.seed_fold(at, c, &mut start.corrected);
         }
         found
-    }
-
-    /// The free climb of the paper's model, from the tethered climb angle
-    /// γ_t: the excess of a [`Frozen`] cycle (the body's response held at
-    /// the mean α0 of the last angle, the mean state exact) is solved for
-    /// its root, the cycle frozen again there, until the angle stays put.
-    /// The response depends on α0 only weakly, so two or three rounds do;
-    /// at the fixed point the frozen excess is the free trim's. None if a
-    /// round finds no root (the caller searches the whole range then).
-    ///
-    /// Along a grid the first round starts from γ_t plus the free angle's
-    /// offset from it extrapolated from the last three speeds (`offset`,
-    /// updated), with a bracket a thousandth of the offset's last change
-    /// (widened eightfold as needed): a root of the same excess in fewer
-    /// evaluations; from γ_t where that finds none.
-    fn climb_free_frozen(&self, v: f64, g0: f64, g_t: f64, offset: &mut Track) -> Option<Climb> {
-        let lo = g0 + 1e-12 * (1.0 + g0.abs());
-        let omega = self.omega(v);
-        let pa = self.bird.power_available_w.max(1e-12);
-        let cmax = self.bird.max_lift_coefficient;
-        let rho_sv3 = self.density * self.one_wing * v.powi(3);
-        // With the response independent of the mean α0 the frozen cycle is
-        // exact at every angle and one round is the answer.
-        let exact = self.response_is_fixed();
-        let cold = (g_t, 1e-4 + 1e-3 * g_t.abs());
-        let warm = offset.predict(v).map(|d| {
-            let moved = offset.last.map_or(0.0, |(_, last)| (d - last).abs());
-            (g_t + d, (1e-3 * moved).max(1e-10 * (1.0 + g_t.abs())))
-        });
-        let (mut g, mut width) = warm.unwrap_or(cold);
-        let mut first = true;
-        for _ in 0..8 {
-            let (lift, _) = self.requirements(v, g);
-            let frozen = Frozen::new(self, &FreeCycle::new(self, omega, self.mean_alpha0(lift)));
-            let excesses = |g: f64| {
-                let (lift, thrust) = self.requirements(v, g);
-                let a0 = self.mean_alpha0(lift);
-                let (c2, c1, c0) = frozen.thrust(a0);
-                let phi = amplitude_for((c2, c1, c0 - thrust))?;
-                let power = 2.0 * frozen.power(a0, phi) * rho_sv3;
-                let cl = frozen.max_section_lift(self, a0, phi);
-                Ok(((power - pa) / pa, cl / cmax - 1.0))
-            };
-            let excess = |x| excess_of(excesses(x), g0, x);
-            let found = root_near(excess, g, width, lo);
-            // A first round from the extrapolated offset that finds no root
-            // starts again from γ_t.
-            let next = match found {
-                None if first && warm.is_some() => root_near(excess, cold.0, cold.1, lo)?,
-                other => other?,
-            };
-            first = false;
-            let change = (next - g).abs();
-            g = next;
-            if exact || change <= 1e-10 * g.abs().max(1e-3) {
-                offset.push(v, g - g_t);
-                return Some(self.classify_from(v, g, excesses(g).ok()));
-            }
-            width = (4.0 * change).max(1e-12 * (1.0 + g.abs()));
-        }
-        None
     }
 }
 
