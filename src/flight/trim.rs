@@ -10,6 +10,10 @@ use crate::lifting_line::{var, SectionLift, Wing};
 use crate::validity::{Warning, Warnings};
 use crate::wingbeat::{self, MaxAlpha, Wingbeat};
 
+/// The largest thrust residual of a trim, relative to the lift and thrust
+/// needed [-]: the trims iterate Φ to steps of 1e-12·Φ, far inside it.
+const THRUST_TOL: f64 = 1e-8;
+
 /// Why no trim exists at a speed and climb angle.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum NoTrim {
@@ -24,6 +28,17 @@ pub enum NoTrim {
     SweepThrust,
     /// The flap amplitude needed [rad] is beyond π.
     Amplitude(f64),
+    /// The corrected model's thrust jumps past the need at this flap
+    /// amplitude [rad] (its root angle moves between branches of the lift's
+    /// cubic there), so that no amplitude meets it.
+    Jump(f64),
+    /// The trim the model finds at this flap amplitude [rad] gives its
+    /// thrust for less mean power than the thrust's own work, ⟨T⟩·v (a
+    /// Froude efficiency ⟨T⟩/⟨P⟩ above 1, or a negative power), which no
+    /// wing can: the corrected model's finite-amplitude terms beyond
+    /// their range (measured on a randomised sweep of realistic birds:
+    /// only at Φ ≥ 1.89 rad, and never in the paper's model).
+    Energy(f64),
     /// No mean root angle within ±π/2 gives the corrected model the lift
     /// needed: its third-order angle terms cap the mean lift at each flap
     /// amplitude (and mean nothing beyond ±π/2; the paper's model has no
@@ -52,6 +67,19 @@ impl NoTrim {
                 "{at}: no mean root angle within ±π/2 gives the corrected model the lift needed \
                  (its third-order angle terms cap the lift); fly faster or lighter (speed, \
                  bird.massKg), or use model \"paper\""
+            ),
+            NoTrim::Jump(phi) => format!(
+                "{at}: the corrected model's thrust jumps past the need at a flap amplitude of \
+                 {phi:.3} rad (its root angle moves between branches there), so no amplitude \
+                 meets it: far outside the model's small-angle range; fly slower or climb less \
+                 (speed, climbAngle), or use model \"paper\""
+            ),
+            NoTrim::Energy(phi) => format!(
+                "{at}: at the flap amplitude of {phi:.3} rad this trim needs, the model gives \
+                 less power than the thrust's own work (a Froude efficiency above 1), which no \
+                 wing can: it is far outside the model's small-angle range; fly slower or climb \
+                 less (speed, climbAngle), or give the bird more thrust (a larger wingbeat \
+                 frequencyHz, a smaller twistRatio)"
             ),
             NoTrim::Amplitude(phi) => format!(
                 "{at}: the thrust needed takes a flap amplitude of {phi:.3} rad, beyond π; fly \
@@ -185,9 +213,11 @@ impl Flight {
         let omega = self.omega(v);
         let t_glide = self.glide_thrust(alpha0);
         let rho_sv3 = self.density * self.one_wing * v.powi(3);
-        /// What each mode's cycle gives (power in ρSv³, one wing).
+        /// What each mode's cycle gives (thrust in ρSv², power in ρSv³,
+        /// one wing).
         struct Cycle {
             phi: f64,
+            thrust: f64,
             power: f64,
             max_section_lift: f64,
             efficiency: Option<f64>,
@@ -218,6 +248,7 @@ impl Flight {
                 let flapping = power > 0.0;
                 Cycle {
                     phi,
+                    thrust,
                     power,
                     max_section_lift: self.tethered.section_lift.largest(alpha0, a1_mean, a1_amp),
                     efficiency: flapping.then(|| self.tethered.thrust / self.tethered.power),
@@ -245,6 +276,7 @@ impl Flight {
                 let flapping = m.power > 0.0;
                 Cycle {
                     phi,
+                    thrust: m.thrust,
                     power: m.power,
                     max_section_lift: self.tethered.section_lift.largest(a0, a1_mean, a1_amp),
                     efficiency: flapping.then(|| (m.thrust - m.glide_thrust) / m.power),
@@ -264,6 +296,7 @@ impl Flight {
                 alpha0 = checked_root_angle(a0)?;
                 Cycle {
                     phi,
+                    thrust: c.mean.thrust,
                     power: c.mean.power,
                     max_section_lift: c.max_section_lift,
                     efficiency: c.efficiency,
@@ -284,6 +317,7 @@ impl Flight {
                 let flapping = power > wingbeat::POWER_FLOOR;
                 Cycle {
                     phi,
+                    thrust: mean_thrust,
                     power,
                     max_section_lift,
                     efficiency: flapping.then(|| (mean_thrust - cycle.glide_thrust(self)) / power),
@@ -292,6 +326,21 @@ impl Flight {
                 }
             }
         };
+        // The trim's thrust meets the need: a corrected trim's bracket can
+        // close in on a jump of ⟨T⟩(Φ) instead of a root, where the root
+        // angle moves between branches of the lift's cubic (measured on a
+        // randomised sweep of realistic birds: at Φ ≥ 1.9 rad).
+        // (NaN fails too.)
+        let met = (c.thrust - thrust).abs() <= THRUST_TOL * (thrust.abs() + lift.abs());
+        if !met {
+            return Err(NoTrim::Jump(c.phi));
+        }
+        // A trim that needs thrust must cost at least the thrust's work:
+        // ⟨P⟩ ≥ ⟨T⟩ (both per ρSv^n of one wing, v folded in).
+        let covered = c.power >= thrust;
+        if thrust > 0.0 && c.phi > 0.0 && !covered {
+            return Err(NoTrim::Energy(c.phi));
+        }
         Ok(Trim {
             speed: v,
             climb_angle: gamma,

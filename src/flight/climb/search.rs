@@ -265,4 +265,62 @@ mod tests {
             assert_eq!(f.climb(v), None, "{v} m/s");
         }
     }
+
+    #[test]
+    fn trims_that_miss_their_thrust_or_beat_energy_are_no_trims() {
+        // Two birds of the same sweep, where the corrected model's trims
+        // reach Φ ≈ 2.5 rad (far outside its small-angle range).
+        // A 37 g bat: its level trim at 36.5 m/s was a bracket's root at a
+        // jump of ⟨T⟩(Φ), where the root angle moves between branches of
+        // the lift's cubic: its cycle gave 149 times the thrust needed
+        // (0.805 against 0.0054 ρSv², measured), and the trim was returned.
+        let bat = Stroke {
+            frequency_hz: 10.455,
+            twist_ratio: 0.86574,
+            mean_twist_gradient: 0.15130,
+            mean_flap_angle: -0.20340,
+            sweep_amplitude: -0.25601,
+            sweep_phase: 1.31077,
+        };
+        let f = swept((BirdType::Bat, 0.037116, 0.24635, 0.019033), bat);
+        let jump = f.trim(36.513, 0.0);
+        assert!(
+            matches!(jump, Err(NoTrim::Jump(phi)) if phi > 2.0),
+            "{jump:?}"
+        );
+        assert!(NoTrim::Jump(2.5)
+            .explain(36.5, 0.0)
+            .contains("model \"paper\""));
+        // At 44.1 m/s its trim at Φ ≈ 2.9 rad cost −30 W (measured), with
+        // thrust: a negative power.
+        let energy = f.trim(44.09, 0.0);
+        assert!(
+            matches!(energy, Err(NoTrim::Energy(phi)) if phi > 2.0),
+            "{energy:?}"
+        );
+        assert!(NoTrim::Energy(2.9)
+            .explain(44.1, 0.0)
+            .contains("Froude efficiency above 1"));
+        // A 1.66 kg bat climbing at 1.4 rad at 200 m/s: a trim at
+        // Φ = 2.47 rad of −35 kW (a jump's root, with negative power),
+        // which the climb search took as within the power available
+        // (40 W): a best climb of 197 m/s at 200 m/s.
+        let big = Stroke {
+            frequency_hz: 5.9279,
+            twist_ratio: 0.21627,
+            mean_twist_gradient: 0.0,
+            mean_flap_angle: 0.0,
+            sweep_amplitude: -0.28141,
+            sweep_phase: 0.21847,
+        };
+        let f = swept((BirdType::Bat, 1.6603, 1.1177, 0.20209), big);
+        let steep = f.trim(200.0, 1.4);
+        assert!(
+            matches!(steep, Err(NoTrim::Jump(_) | NoTrim::Energy(_))),
+            "{steep:?}"
+        );
+        assert_eq!(f.climb(200.0), None);
+        let best = f.envelope().best_climb;
+        assert!(best.is_none_or(|b| b.rate < 10.0), "{best:?}");
+    }
 }
