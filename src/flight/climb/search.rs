@@ -80,10 +80,11 @@ impl Flight {
     /// needed, just below), or from the sweep's surplus thrust, to past a
     /// limit or to no trim (just above): there even the glide is beyond a
     /// limit, or untrimmable (no root angle within ±π/2 gives the lift).
-    /// None too where the trim just below is past a limit: the excess does
-    /// not change sign there, and the search closed in on an isolated
-    /// failed trim (the corrected free trims, where the sweep's surplus
-    /// thrust meets trims far past the limits, fail at single angles).
+    /// None too where the trim just below is past a limit (the excess does
+    /// not change sign there: the search closed in on an isolated failed
+    /// trim; the corrected free trims, where the sweep's surplus thrust
+    /// meets trims far past the limits, fail at single angles), or where
+    /// there is none just below (a jump between two kinds of no trim).
     pub(super) fn classify_root(&self, v: f64, g: f64, at: Option<&AtSpeed>) -> Option<Climb> {
         let d = 1e-9 * (1.0 + g.abs());
         let within = |(p, s): (f64, f64)| p.max(s) <= 1e-6;
@@ -93,8 +94,10 @@ impl Flight {
             {
                 return None
             }
+            Err(NoTrim::SteeperThanGlide | NoTrim::SweepThrust) => {}
             Ok(below) if !within(below) => return None,
-            _ => {}
+            Ok(_) => {}
+            Err(_) => return None,
         }
         Some(self.classify(v, g, at))
     }
@@ -264,6 +267,26 @@ mod tests {
         for v in [40.0, 47.05, 60.0] {
             assert_eq!(f.climb(v), None, "{v} m/s");
         }
+        // A 15 g bird sweeping by 0.20 rad, at 54.5 m/s: the sweep's
+        // surplus thrust below about 0.64 rad, trims at a jump of ⟨T⟩(Φ)
+        // above (`NoTrim::Jump`): the search found the boundary between
+        // the two kinds of no trim and reported a climb of 32.6 m/s, and
+        // the envelope made it both speed limits and the best climb. Its
+        // level flight is from 8.3 to 13.9 m/s (measured).
+        let stroke = Stroke {
+            frequency_hz: 24.757,
+            twist_ratio: -0.15631,
+            mean_twist_gradient: -0.28062,
+            mean_flap_angle: 0.20374,
+            sweep_amplitude: -0.20440,
+            sweep_phase: 2.27919,
+        };
+        let f = swept((BirdType::Other, 0.015249, 0.17667, 0.010908), stroke);
+        assert_eq!(f.climb(54.48), None);
+        let e = f.envelope();
+        let (lo, hi) = (e.min_speed.unwrap().value, e.max_speed.unwrap().value);
+        let best = e.best_climb.unwrap();
+        assert!(hi < 20.0 && best.speed > lo && best.speed < hi, "{e:?}");
     }
 
     #[test]
