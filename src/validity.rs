@@ -33,6 +33,9 @@ pub enum Warning {
     /// The free body's heave and pitch motion diverges; the growth of a
     /// disturbance per wingbeat (in e-folds) [-].
     Unstable(f64),
+    /// The sweep (its amplitude [rad]) is not modelled in tethered flight:
+    /// the tethered closed forms and the corrected tethered means have none.
+    TetheredSweep(f64),
 }
 
 impl Warning {
@@ -56,6 +59,7 @@ impl Warning {
             Warning::Stall(..) => "stall",
             Warning::Power(..) => "power",
             Warning::Unstable(_) => "stability",
+            Warning::TetheredSweep(_) => "sweep",
         }
     }
 }
@@ -95,6 +99,11 @@ impl fmt::Display for Warning {
                  modelled), so the periodic response shown does not hold; move rootAftM aft \
                  or use the tethered mode",
                 1.0 / g
+            ),
+            Warning::TetheredSweep(a) => write!(
+                f,
+                "sweepAmplitude = {a:.3} rad is not modelled in tethered flight (its closed \
+                 forms have no sweep), so it changes nothing here; use mode \"free\""
             ),
             Warning::Power(p, pa) => {
                 write!(

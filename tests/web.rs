@@ -286,6 +286,38 @@ fn trim_round_trip_matches_core() {
 }
 
 #[wasm_bindgen_test]
+fn a_tethered_sweep_is_flagged_as_not_modelled() {
+    // The tethered forms have no sweep: a sweepAmplitude changes nothing
+    // there (the same power to the bit), and the trim says so; in free
+    // flight it changes the power, and no such warning is given.
+    let trim = |mode: &'static str, sweep: f64| -> TrimOut {
+        let wingbeat = V::O(vec![
+            ("frequencyHz", V::N(6.0)),
+            ("twistRatio", V::N(0.5)),
+            ("sweepAmplitude", V::N(sweep)),
+        ]);
+        let v = wasm::trim(obj(&[
+            ("bird", pigeon()),
+            ("wingbeat", wingbeat),
+            ("speed", V::N(12.0)),
+            ("mode", V::S(mode)),
+        ]))
+        .unwrap();
+        serde_wasm_bindgen::from_value(v).unwrap()
+    };
+    let flagged = |t: &TrimOut| {
+        t.warnings
+            .iter()
+            .any(|w| w.contains("not modelled in tethered"))
+    };
+    let (plain, swept) = (trim("tethered", 0.0), trim("tethered", 0.2));
+    assert_eq!(plain.power_required, swept.power_required);
+    assert!(flagged(&swept) && !flagged(&plain), "{:?}", swept.warnings);
+    let (plain, swept) = (trim("free", 0.0), trim("free", 0.2));
+    assert!(swept.power_required != plain.power_required && !flagged(&swept));
+}
+
+#[wasm_bindgen_test]
 fn performance_twist_study_presets_round_trip() {
     #[derive(Deserialize)]
     #[serde(rename_all = "camelCase")]

@@ -425,7 +425,11 @@ pub fn add_trim_warnings(flight: &Flight, t: &Trim, w: &mut Warnings) {
             t.max_section_lift > cmax,
             Warning::Stall(t.max_section_lift, cmax),
         )
-        .when(t.power_required > pa, Warning::Power(t.power_required, pa));
+        .when(t.power_required > pa, Warning::Power(t.power_required, pa))
+        .when(
+            flight.mode() == Mode::Tethered && flight.stroke().sweep_amplitude != 0.0,
+            Warning::TetheredSweep(flight.stroke().sweep_amplitude),
+        );
     if flight.mode() == Mode::Free {
         let st = flight.stability(t);
         w.when(st.unstable(), Warning::Unstable(st.growth_per_beat));
