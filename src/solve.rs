@@ -222,10 +222,7 @@ pub fn minimise_on_values(
     f: impl FnMut(f64) -> f64,
     tol: f64,
 ) -> Option<f64> {
-    let (k, best) = values
-        .iter()
-        .enumerate()
-        .min_by(|a, b| a.1.total_cmp(b.1))?;
+    let (k, best) = least(values)?;
     if !best.is_finite() {
         return None;
     }
@@ -233,6 +230,16 @@ pub fn minimise_on_values(
     let hi = grid[(k + 1).min(grid.len() - 1)];
     let (x, fx) = minimise_with_value(f, lo, hi, tol);
     Some(if fx.is_finite() { x } else { grid[k] })
+}
+
+/// The index and value of the least of `values` (by total order, so that
+/// NaN sorts last and −∞ first), None if there are none.
+pub fn least(values: &[f64]) -> Option<(usize, f64)> {
+    values
+        .iter()
+        .copied()
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(&b.1))
 }
 
 /// The secant step from the points (x0, f0) and (x1, f1) to the root of

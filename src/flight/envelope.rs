@@ -10,6 +10,9 @@ use super::{Flight, Limit};
 use crate::solve;
 use std::cell::RefCell;
 
+mod best_climb;
+use best_climb::best_climb_crossing;
+
 /// A speed and the limit that sets it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LimitedSpeed {
@@ -297,41 +300,6 @@ impl Flight {
     }
 }
 
-/// The speed of the best climb where it is the crossing of two limits
-/// [m/s]: the scan's best speed (the least of `scan`, the climb rates
-/// negated) has neighbours on the grid `speeds` whose binding `limits`
-/// differ, the best's own being one of them, and
-/// [`solve::minimise_at_crossing`] finds the crossing from the three, each
-/// step a climb by `climb_at` (None where it binds by a third limit). None
-/// where there is no such crossing minimum.
-fn best_climb_crossing(
-    speeds: &[f64],
-    scan: &[f64],
-    limits: &[Option<Limit>],
-    mut climb_at: impl FnMut(f64) -> Option<Climb>,
-) -> Option<f64> {
-    let (k, best) = scan.iter().enumerate().min_by(|a, b| a.1.total_cmp(b.1))?;
-    if !best.is_finite() || k == 0 || k + 1 >= scan.len() {
-        return None;
-    }
-    let (below, above) = (limits[k - 1]?, limits[k + 1]?);
-    if below == above || !(limits[k] == Some(below) || limits[k] == Some(above)) {
-        return None;
-    }
-    let known: Vec<solve::Branched> = (k - 1..=k + 1)
-        .map(|i| solve::Branched {
-            x: speeds[i],
-            value: scan[i],
-            right: limits[i] == Some(above),
-        })
-        .collect();
-    let step = |v: f64| {
-        let c = climb_at(v)?;
-        (c.limited_by == below || c.limited_by == above).then_some((-c.rate, c.limited_by == above))
-    };
-    solve::minimise_at_crossing(step, &known, SPEED_TOL).map(|p| p.x)
-}
-
 /// The speeds scanned for the envelope [m/s].
 pub(super) fn scan_grid() -> Vec<f64> {
     let ratio = (SCAN_MAX / SCAN_MIN).powf(1.0 / (SCAN_POINTS - 1) as f64);
@@ -350,7 +318,7 @@ pub(super) fn minimise_on_grid(grid: &[f64], f: impl Fn(f64) -> f64) -> Option<f
 mod tests {
     use super::super::fixtures::{pigeon, stroke};
     use super::*;
-    use crate::flight::{Bird, Mode, Stroke, G};
+    use crate::flight::{Bird, Mode, G};
     use std::f64::consts::PI;
 
     #[test]
@@ -459,53 +427,6 @@ mod tests {
             assert!(inside.0 >= 0.0 && inside.1 >= 0.0);
             let best = env.best_climb.unwrap();
             assert!(best.rate > 0.0 && best.speed > vmin.value && best.speed < vmax.value);
-        }
-    }
-
-    #[test]
-    fn best_climb_at_a_crossing_of_limits_is_the_kink() {
-        // The paper's bird at 6 Hz: its best climb is where the stall limit
-        // (below) gives way to the power limit (above). Checked without the
-        // crossing search: the climbs 1e-8 either side are limited by the
-        // two, the rate there is the largest of the three (to the climbs'
-        // 1e-11), and Brent's minimiser on the climb alone over the scan's
-        // bracket finds the same speed to its 1e-10 (golden sections close
-        // in on a kink to that tolerance; the crossing search lands within
-        // its own 1e-10 of the kink). Paper and corrected, both modes.
-        use crate::corrections::{Corrections, Model};
-        let b = Bird::paper(0.355, 0.67, 0.065);
-        let st = Stroke {
-            frequency_hz: 6.0,
-            twist_ratio: 0.5,
-            ..Default::default()
-        };
-        for mode in [Mode::Tethered, Mode::Free] {
-            for model in [Model::Paper, Model::Corrected(Corrections::ALL)] {
-                let f = Flight::new(b, st, 1.225, mode)
-                    .unwrap()
-                    .with_model(model)
-                    .unwrap();
-                let best = f.envelope().best_climb.unwrap();
-                let v = best.speed;
-                let (lo, hi) = (
-                    f.climb(v * (1.0 - 1e-8)).unwrap(),
-                    f.climb(v * (1.0 + 1e-8)).unwrap(),
-                );
-                let at = format!("{mode:?} {}", model.name());
-                assert_eq!(
-                    (lo.limited_by, hi.limited_by),
-                    (Limit::Stall, Limit::Power),
-                    "{at}"
-                );
-                let tol = 1e-11 * best.rate;
-                assert!(best.rate >= lo.rate.max(hi.rate) - tol, "{at}");
-                let rate = |v: f64| -f.climb(v).map_or(f64::NEG_INFINITY, |c| c.rate);
-                let brent = solve::minimise(rate, 0.93 * v, 1.07 * v, SPEED_TOL);
-                assert!(
-                    (brent - v).abs() < 2.0 * SPEED_TOL * v,
-                    "{at}: {brent} vs {v}"
-                );
-            }
         }
     }
 
