@@ -4,6 +4,8 @@
 //! `climb/search.rs`.
 
 mod frozen;
+#[cfg(test)]
+pub(in crate::flight) use frozen::relieved_stall_passerine;
 mod search;
 mod track;
 

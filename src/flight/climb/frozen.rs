@@ -89,7 +89,11 @@ impl Flight {
         };
         let (g, excesses) = match warm {
             Some((g, width)) => {
-                let found = rounds(g, width, true)?;
+                // Where the rounds from the last speeds' offset fail after
+                // a first root (the offset extrapolated from far speeds, as
+                // in the envelope's searches after its scan, can start them
+                // on a root that later rounds lose), those from γ_t decide.
+                let found = rounds(g, width, true).or_else(|| rounds(cold.0, cold.1, false))?;
                 // A climb found from the last speeds far below the tethered
                 // one is checked from γ_t: where the stall limit holds only
                 // outside a window of angles (at a twist ratio near 1), the
@@ -107,6 +111,31 @@ impl Flight {
         offset.push(v, g - g_t);
         Some(self.classify_from(v, g, excesses))
     }
+}
+
+/// A 0.40 kg passerine at twist ratio 0.85 with a sweep, in free flight
+/// with the paper's model (from a randomised sweep of realistic birds):
+/// climbing relieves its stall, so its climbs begin at about 8.41 m/s,
+/// below its minimum level speed (8.578 m/s, stall), and its best climb
+/// is where the stall and power limits cross at 8.499 m/s.
+#[cfg(test)]
+pub(in crate::flight) fn relieved_stall_passerine() -> Flight {
+    use crate::flight::{BirdSpec, Mode, Stroke};
+    use crate::physiology::BirdType;
+    let spec = BirdSpec {
+        bird_type: Some(BirdType::Passerine),
+        ..BirdSpec::new(0.396909, 1.064476, 0.081667)
+    };
+    let s = Stroke {
+        frequency_hz: 4.667049,
+        twist_ratio: 0.854809,
+        mean_twist_gradient: -0.243496,
+        mean_flap_angle: 0.0,
+        sweep_amplitude: -0.264162,
+        sweep_phase: 2.425171,
+    };
+    let bird = spec.resolve(s.frequency_hz).unwrap();
+    Flight::new(bird, s, 1.225, Mode::Free).unwrap()
 }
 
 #[cfg(test)]
@@ -170,5 +199,32 @@ mod tests {
             best.speed < v_fine && best.speed > v_fine - 2e-4,
             "{best:?}: {fine} at {v_fine}"
         );
+    }
+
+    #[test]
+    fn warm_free_climbs_that_fail_start_again_from_the_tethered_angle() {
+        // A 0.40 kg passerine at twist ratio 0.85 with a sweep (from a
+        // randomised sweep of realistic birds). After the envelope's scan
+        // (up to 200 m/s) the offsets extrapolated from its last climbs
+        // started the rounds at 8.4–8.8 m/s on a root that later rounds
+        // lost, and no climb was reported where a cold climb gives
+        // 1.1953 m/s (stall) at 8.44 m/s; the envelope's best climb was
+        // then 1.28767 at 8.742 m/s, where Brent's search on cold climbs
+        // finds 1.29258 at 8.4992 (the stall and power limits' crossing).
+        // Warm climbs after the scan must agree with cold ones (to 1e-9:
+        // both solve the same roots to 1e-10 in angle).
+        use crate::flight::envelope::scan_grid;
+        let f = super::relieved_stall_passerine();
+        let probes = [8.44, 8.5, 8.6, 8.8];
+        let speeds: Vec<f64> = scan_grid().into_iter().chain(probes).collect();
+        let warm = f.climbs(&speeds);
+        for (&v, warm) in probes.iter().zip(&warm[speeds.len() - probes.len()..]) {
+            let cold = f.climb(v).unwrap();
+            let warm = warm.unwrap_or_else(|| panic!("no warm climb at {v} m/s: {cold:?}"));
+            assert!(
+                (warm.rate - cold.rate).abs() < 1e-9,
+                "{v} m/s: {warm:?} {cold:?}"
+            );
+        }
     }
 }
