@@ -137,6 +137,28 @@ impl Flight {
         }
     }
 
+    /// A speed where level flight is possible, to bracket the speed limits
+    /// from: the best climb's `v_best` where it is, else the scan's speed
+    /// (`speeds`, their relative level `margins`) of the largest margin,
+    /// where that is not negative, else `v_best`. Climbing can relieve a
+    /// stall that level flight meets (the lift needed falls as cos γ), so a
+    /// bird's best climb can lie below its minimum level speed. Where the
+    /// scan's speeds either side of `v_best` can fly level, no trim is
+    /// needed to tell.
+    fn level_anchor(&self, v_best: f64, speeds: &[f64], margins: &[f64]) -> f64 {
+        let i = speeds.partition_point(|&v| v < v_best);
+        let flies = |k: usize| margins.get(k).is_some_and(|&m| m >= 0.0);
+        if (i > 0 && flies(i - 1) && flies(i))
+            || self.relative_margin(self.level_margins(v_best)).0 >= 0.0
+        {
+            return v_best;
+        }
+        match margins.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)) {
+            Some((k, &m)) if m >= 0.0 => speeds[k],
+            _ => v_best,
+        }
+    }
+
     /// The characteristic speeds, each solved (not read off a grid): the
     /// speed limits and the best climb to 1e-10 relative, the speeds of
     /// least power and longest range to 1e-8 (`MINIMISER_TOL`). The best
@@ -218,12 +240,13 @@ impl Flight {
         }) = best_climb
         {
             if rate >= 0.0 {
-                // The scan's last speed on each side of the best climb
-                // where level flight is not possible brackets each limit,
-                // with the scan's next speed inward (its margin known)
-                // where that is short of the best climb's, else with the
-                // best climb's speed; each limit's root search keeps its
-                // own trims to start from.
+                let v_in = self.level_anchor(v_best, &speeds, &margins);
+                // The scan's last speed on each side of v_in (a speed of
+                // level flight) where level flight is not possible
+                // brackets each limit, with the scan's next speed inward
+                // (its margin known) where that is short of v_in, else
+                // with v_in; each limit's root search keeps its own trims
+                // to start from.
                 let (below, above) = (RefCell::new(None), RefCell::new(None));
                 let margin_below = |v: f64| self.level_margin(v, &mut below.borrow_mut()).0;
                 let margin_above = |v: f64| self.level_margin(v, &mut above.borrow_mut()).0;
@@ -237,24 +260,24 @@ impl Flight {
                 let above_at = |v: f64| limit_at(v, &above);
                 let known = |i: usize| (speeds[i], margins[i]);
                 min_speed = Some(
-                    match (0..SCAN_POINTS).rposition(|i| speeds[i] < v_best && margins[i] < 0.0) {
-                        Some(i) => if i + 1 < SCAN_POINTS && speeds[i + 1] < v_best {
+                    match (0..SCAN_POINTS).rposition(|i| speeds[i] < v_in && margins[i] < 0.0) {
+                        Some(i) => if i + 1 < SCAN_POINTS && speeds[i + 1] < v_in {
                             solve::root_from(margin_below, known(i), known(i + 1), SPEED_TOL)
                         } else {
-                            solve::root(margin_below, speeds[i], v_best, SPEED_TOL)
+                            solve::root(margin_below, speeds[i], v_in, SPEED_TOL)
                         }
-                        .map_or_else(|| below_at(v_best), below_at),
+                        .map_or_else(|| below_at(v_in), below_at),
                         None => below_at(speeds[0]),
                     },
                 );
                 max_speed = Some(
-                    match (0..SCAN_POINTS).position(|i| speeds[i] > v_best && margins[i] < 0.0) {
-                        Some(j) => if j > 0 && speeds[j - 1] > v_best {
+                    match (0..SCAN_POINTS).position(|i| speeds[i] > v_in && margins[i] < 0.0) {
+                        Some(j) => if j > 0 && speeds[j - 1] > v_in {
                             solve::root_from(margin_above, known(j - 1), known(j), SPEED_TOL)
                         } else {
-                            solve::root(margin_above, v_best, speeds[j], SPEED_TOL)
+                            solve::root(margin_above, v_in, speeds[j], SPEED_TOL)
                         }
-                        .map_or_else(|| above_at(v_best), above_at),
+                        .map_or_else(|| above_at(v_in), above_at),
                         None => above_at(speeds[SCAN_POINTS - 1]),
                     },
                 );

@@ -92,4 +92,33 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn a_best_climb_below_the_minimum_level_speed() {
+        // Climbing relieves this bird's stall (the lift needed falls as
+        // cos γ), so its best climb (8.499 m/s) lies below its minimum
+        // level speed (8.578 m/s); the speed limits had been bracketed from
+        // the best climb's speed as if level flight were possible there,
+        // and the minimum speed came out as that speed. Checked by level
+        // trims: the best climb's speed cannot fly level, and the minimum
+        // speed is the margin's root (a trim 1e-6 below stalls, one 1e-6
+        // above does not; the root is solved to 1e-10). The best climb
+        // against Brent's minimiser on cold climbs, to the minimisers'
+        // 1e-10 relative in speed (a kink: the rate to 1e-9).
+        let f = crate::flight::climb::relieved_stall_passerine();
+        let e = f.envelope();
+        let (best, min) = (e.best_climb.unwrap(), e.min_speed.unwrap());
+        let margin = |v: f64| f.relative_margin(f.level_margins(v)).0;
+        assert!(margin(best.speed) < 0.0, "{best:?}");
+        assert_eq!(min.limited_by, Limit::Stall);
+        assert!(margin(min.value * (1.0 - 1e-6)) < 0.0, "{min:?}");
+        assert!(margin(min.value * (1.0 + 1e-6)) > 0.0, "{min:?}");
+        let rate = |v: f64| -f.climb(v).map_or(f64::NEG_INFINITY, |c| c.rate);
+        let brent = solve::minimise(rate, 8.3, 8.7, SPEED_TOL);
+        assert!(
+            (brent - best.speed).abs() < 4.0 * SPEED_TOL * brent,
+            "{best:?}: {brent}"
+        );
+        assert!((best.rate + rate(brent)).abs() < 1e-9, "{best:?}: {brent}");
+    }
 }
