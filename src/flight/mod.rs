@@ -374,4 +374,55 @@ pub(crate) mod fixtures {
             ..Default::default()
         }
     }
+
+    /// A 0.40 kg passerine at twist ratio 0.85 with a sweep, in free flight
+    /// with the paper's model (from a randomised sweep of realistic birds):
+    /// climbing relieves its stall, so its climbs begin at about 8.41 m/s,
+    /// below its minimum level speed (8.578 m/s, stall), and its best climb
+    /// is where the stall and power limits cross at 8.499 m/s.
+    pub(crate) fn relieved_stall_passerine() -> Flight {
+        use crate::physiology::BirdType;
+        let spec = BirdSpec {
+            bird_type: Some(BirdType::Passerine),
+            ..BirdSpec::new(0.396909, 1.064476, 0.081667)
+        };
+        let s = Stroke {
+            frequency_hz: 4.667049,
+            twist_ratio: 0.854809,
+            mean_twist_gradient: -0.243496,
+            mean_flap_angle: 0.0,
+            sweep_amplitude: -0.264162,
+            sweep_phase: 2.425171,
+        };
+        let bird = spec.resolve(s.frequency_hz).unwrap();
+        Flight::new(bird, s, 1.225, Mode::Free).unwrap()
+    }
+
+    /// A 12.7 g passerine at twist ratio 0.90 with a sweep and a mean flap
+    /// angle, in free flight with the corrected model (from a randomised
+    /// sweep of realistic birds; its level trims flap at about 1.45 rad):
+    /// near 14.2 m/s its climbs are feasible at the fold of the thrust
+    /// (about 0.005 rad) and again up to the power limit (about 0.1 rad),
+    /// not between.
+    pub(crate) fn windowed_passerine() -> Flight {
+        use crate::corrections::{Corrections, Model};
+        use crate::physiology::BirdType;
+        let spec = BirdSpec {
+            bird_type: Some(BirdType::Passerine),
+            ..BirdSpec::new(0.0127246, 0.172800, 0.00964814)
+        };
+        let s = Stroke {
+            frequency_hz: 15.375738,
+            twist_ratio: 0.896955,
+            mean_twist_gradient: 0.0,
+            mean_flap_angle: -0.281642,
+            sweep_amplitude: 0.266702,
+            sweep_phase: 0.414088,
+        };
+        let bird = spec.resolve(s.frequency_hz).unwrap();
+        Flight::new(bird, s, 1.225, Mode::Free)
+            .unwrap()
+            .with_model(Model::Corrected(Corrections::ALL))
+            .unwrap()
+    }
 }

@@ -5,17 +5,10 @@
 //! tethered angle where that offset holds a lower root.
 
 use super::search::{excess_of, root_near};
-use super::Track;
+use super::{Track, BRANCH_GAP};
 use crate::flight::free::{FreeCycle, Frozen};
 use crate::flight::trim::amplitude_for;
 use crate::flight::{Climb, Flight};
-
-/// How far a free climb angle found from the last speeds may fall below
-/// the tethered closed form's before it is checked from that one [rad]:
-/// 0.05, eight times the largest offset of a free climb from the tethered
-/// one under the same limit measured over the presets at twist ratios
-/// 0–0.8 and 3–28 m/s (0.0063 rad).
-const BRANCH_GAP: f64 = 0.05;
 
 impl Flight {
     /// The free climb of the paper's model, from the tethered climb angle
@@ -113,31 +106,6 @@ impl Flight {
     }
 }
 
-/// A 0.40 kg passerine at twist ratio 0.85 with a sweep, in free flight
-/// with the paper's model (from a randomised sweep of realistic birds):
-/// climbing relieves its stall, so its climbs begin at about 8.41 m/s,
-/// below its minimum level speed (8.578 m/s, stall), and its best climb
-/// is where the stall and power limits cross at 8.499 m/s.
-#[cfg(test)]
-pub(in crate::flight) fn relieved_stall_passerine() -> Flight {
-    use crate::flight::{BirdSpec, Mode, Stroke};
-    use crate::physiology::BirdType;
-    let spec = BirdSpec {
-        bird_type: Some(BirdType::Passerine),
-        ..BirdSpec::new(0.396909, 1.064476, 0.081667)
-    };
-    let s = Stroke {
-        frequency_hz: 4.667049,
-        twist_ratio: 0.854809,
-        mean_twist_gradient: -0.243496,
-        mean_flap_angle: 0.0,
-        sweep_amplitude: -0.264162,
-        sweep_phase: 2.425171,
-    };
-    let bird = spec.resolve(s.frequency_hz).unwrap();
-    Flight::new(bird, s, 1.225, Mode::Free).unwrap()
-}
-
 #[cfg(test)]
 mod tests {
     use crate::flight::{Flight, Mode, Stroke};
@@ -214,7 +182,7 @@ mod tests {
         // Warm climbs after the scan must agree with cold ones (to 1e-9:
         // both solve the same roots to 1e-10 in angle).
         use crate::flight::envelope::scan_grid;
-        let f = super::relieved_stall_passerine();
+        let f = crate::flight::fixtures::relieved_stall_passerine();
         let probes = [8.44, 8.5, 8.6, 8.8];
         let speeds: Vec<f64> = scan_grid().into_iter().chain(probes).collect();
         let warm = f.climbs(&speeds);

@@ -105,7 +105,7 @@ mod tests {
         // above does not; the root is solved to 1e-10). The best climb
         // against Brent's minimiser on cold climbs, to the minimisers'
         // 1e-10 relative in speed (a kink: the rate to 1e-9).
-        let f = crate::flight::climb::relieved_stall_passerine();
+        let f = crate::flight::fixtures::relieved_stall_passerine();
         let e = f.envelope();
         let (best, min) = (e.best_climb.unwrap(), e.min_speed.unwrap());
         let margin = |v: f64| f.relative_margin(f.level_margins(v)).0;
