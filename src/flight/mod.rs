@@ -425,4 +425,24 @@ pub(crate) mod fixtures {
             .with_model(Model::Corrected(Corrections::ALL))
             .unwrap()
     }
+
+    /// A 24 g seabird at twist ratio 0.93 in free flight with the paper's
+    /// model (from a randomised sweep of realistic birds): near 5.64 m/s
+    /// its climb jumps from the stall limit (2.2 m/s, 0.40 rad) to the
+    /// power limit (4.72 m/s, 0.99 rad), and its free climb angles lie up
+    /// to 0.92 rad below the tethered closed form's.
+    pub(crate) fn windowed_seabird() -> Flight {
+        use crate::physiology::BirdType;
+        let spec = BirdSpec {
+            bird_type: Some(BirdType::Seabird),
+            ..BirdSpec::new(0.0240684, 0.285506, 0.0151461)
+        };
+        let s = Stroke {
+            frequency_hz: 16.059062,
+            twist_ratio: 0.932303,
+            ..Default::default()
+        };
+        let bird = spec.resolve(s.frequency_hz).unwrap();
+        Flight::new(bird, s, 1.225, Mode::Free).unwrap()
+    }
 }

@@ -5,7 +5,7 @@
 //! tethered angle where that offset holds a lower root.
 
 use super::search::{excess_of, root_near};
-use super::{Track, BRANCH_GAP};
+use super::{Track, BRANCH_GAP, GAMMA_MAX};
 use crate::flight::free::{FreeCycle, Frozen};
 use crate::flight::trim::amplitude_for;
 use crate::flight::{Climb, Flight};
@@ -44,7 +44,8 @@ impl Flight {
         let cold = (g_t, 1e-4 + 1e-3 * g_t.abs());
         let warm = offset.predict(v).map(|d| {
             let moved = offset.last.map_or(0.0, |(_, last)| (d - last).abs());
-            (g_t + d, (1e-3 * moved).max(1e-10 * (1.0 + g_t.abs())))
+            let g = (g_t + d).max(lo).min(GAMMA_MAX);
+            (g, (1e-3 * moved).max(1e-10 * (1.0 + g_t.abs())))
         });
         // The rounds from angle g and bracket width `width` to the fixed
         // point, with the excesses there; None where a round finds no root
@@ -194,5 +195,56 @@ mod tests {
                 "{v} m/s: {warm:?} {cold:?}"
             );
         }
+    }
+
+    #[test]
+    fn warm_free_climbs_stay_within_the_angles_searched() {
+        // Along the envelope's scan the offset from the tethered angle,
+        // extrapolated from the last speeds (0.92 rad at 5.3 m/s, where
+        // the climb is stall-limited far below γ_t), started the rounds at
+        // 2.2 rad, past the largest angle searched (1.4 rad), and the
+        // climb found there (4.585 m/s, stall) was taken at 5.693 m/s,
+        // where a cold climb gives 4.713 (power). The envelope's best
+        // climb was then 4.7133 at 5.693 where Brent's search on cold
+        // climbs finds 4.7215 at 5.645 (the jump's top). Warm climbs along
+        // the scan must agree with cold ones, to 1e-9 (both solve the same
+        // roots to 1e-10 in angle).
+        //
+        // At the jump's top the feasible window of angles (stall below,
+        // power above) closes: at 5.644801 m/s it is 0.9903–0.9908 rad. A
+        // cold climb searched from γ_t steps over so thin a window, and
+        // Brent's search on cold climbs ends 7.5e-6 m/s above the
+        // envelope's best climb. So the best climb must be at least
+        // Brent's (to the climbs' 1e-9), flyable (its trim within the
+        // limits, to the root's 1e-7 relative), and within 1e-5 m/s of
+        // Brent's (the power branch falls 0.17 m/s per m/s there).
+        use crate::flight::envelope::scan_grid;
+        let f = crate::flight::fixtures::windowed_seabird();
+        let speeds = scan_grid();
+        for (&v, warm) in speeds.iter().zip(f.climbs(&speeds)) {
+            if !(4.0..=8.0).contains(&v) {
+                continue;
+            }
+            let (warm, cold) = (warm.unwrap(), f.climb(v).unwrap());
+            assert!(
+                (warm.rate - cold.rate).abs() < 1e-9,
+                "{v} m/s: {warm:?} {cold:?}"
+            );
+        }
+        let best = f.envelope().best_climb.unwrap();
+        let rate = |v: f64| -f.climb(v).map_or(f64::NEG_INFINITY, |c| c.rate);
+        let brent = crate::solve::minimise(rate, 5.5, 5.8, 1e-10);
+        let (cold, at) = (-rate(brent), format!("{best:?}: Brent's {brent}"));
+        assert!(best.rate >= cold - 1e-9 && best.rate < cold + 1e-5, "{at}");
+        let t = f.trim(best.speed, (best.rate / best.speed).asin()).unwrap();
+        let b = f.bird();
+        assert!(
+            t.power_required <= b.power_available_w * (1.0 + 1e-7),
+            "{at}"
+        );
+        assert!(
+            t.max_section_lift <= b.max_lift_coefficient * (1.0 + 1e-7),
+            "{at}"
+        );
     }
 }

@@ -129,7 +129,8 @@ impl Flight {
 
 /// The root of `excess` (≤ 0 below, > 0 above) near γ = `g`: `g` is one end
 /// of the bracket and the other is searched for on the side where the root
-/// lies, `width` away and then eightfold wider, within [lo, GAMMA_MAX];
+/// lies, `width` away and then eightfold wider, within [lo, GAMMA_MAX]
+/// (a `g` outside it, extrapolated along a grid, is moved to its end);
 /// None if six widenings, or the end of that range, find no sign change.
 pub(super) fn root_near(
     mut excess: impl FnMut(f64) -> f64,
@@ -137,6 +138,7 @@ pub(super) fn root_near(
     width: f64,
     lo: f64,
 ) -> Option<f64> {
+    let g = g.max(lo).min(GAMMA_MAX);
     let fg = excess(g);
     let above = fg <= 0.0;
     let mut width = width;
