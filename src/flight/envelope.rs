@@ -162,9 +162,10 @@ impl Flight {
     /// The characteristic speeds, each solved (not read off a grid): the
     /// speed limits and the best climb to 1e-10 relative, the speeds of
     /// least power and longest range to 1e-8 (`MINIMISER_TOL`). The best
-    /// climb is found first; level flight is possible there if anywhere,
-    /// and the speed limits are the roots of the level margin on either
-    /// side of it.
+    /// climb is found first; the speed limits are the roots of the level
+    /// margin on either side of it, or of a scan speed of level flight
+    /// where the best climb's speed cannot fly level (climbing can relieve
+    /// a stall, so a best climb can lie below the minimum level speed).
     pub fn envelope(&self) -> Envelope {
         let speeds = scan_grid();
         // The level power at v, the trim started from `level`: each search
