@@ -182,13 +182,14 @@ impl Flight {
         // come from the scan's trims.
         let (mut start, mut level) = (ClimbStart::default(), None);
         let (mut powers, mut scan, mut margins) = (Vec::new(), Vec::new(), Vec::new());
-        let mut limits = Vec::new();
+        let (mut limits, mut climbs) = (Vec::new(), Vec::new());
         for &v in &speeds {
             let (t, c) = self.level_trim_and_climb(v, &mut start, &mut level);
             let t = t.ok();
             powers.push(t.map_or(f64::INFINITY, |t| t.power_required));
             scan.push(c.map_or(f64::INFINITY, |c| -c.rate));
             limits.push(c.map(|c| c.limited_by));
+            climbs.extend(c.map(|c| (v, c)));
             margins.push(self.relative_margin(self.margins_of(t.as_ref())).0);
         }
         let ranges: Vec<f64> = speeds.iter().zip(&powers).map(|(v, p)| p / v).collect();
@@ -201,9 +202,9 @@ impl Flight {
             |v| power(v, &mut search_r) / v,
             MINIMISER_TOL,
         );
-        // The climbs of the search, to take the best one's from (the
-        // minimiser returns a speed it evaluated).
-        let mut climbs: Vec<(f64, Climb)> = Vec::new();
+        // The climbs of the scan and of the search, to take the best one's
+        // from (the searches return a speed they evaluated or a scan
+        // speed; a climb started afresh there can land on another branch).
         let mut climb_at = |v: f64| {
             let c = self.climb_from(v, &mut start);
             if let Some(c) = c {

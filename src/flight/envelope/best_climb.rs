@@ -121,4 +121,27 @@ mod tests {
         );
         assert!((best.rate + rate(brent)).abs() < 1e-9, "{best:?}: {brent}");
     }
+
+    #[test]
+    fn the_best_climb_is_one_found_and_no_less_than_the_scans() {
+        // Where the search ends at one of the scan's speeds, its climb is
+        // the scan's: a climb started afresh there had been reported (the
+        // bat's 0.2576 m/s at 10.54 m/s, where the scan's climb, from the
+        // speeds below, is 0.3528). Checked against the scan's climbs along
+        // the same grid (which `Flight::climbs` repeats, to 1e-12 relative:
+        // the same solves from the same starts, the set-up shared or not).
+        use crate::flight::envelope::scan_grid;
+        let f = crate::flight::fixtures::two_branch_bat();
+        let best = f.envelope().best_climb.unwrap();
+        let scan = f.climbs(&scan_grid());
+        let top = scan
+            .iter()
+            .flatten()
+            .map(|c| c.rate)
+            .fold(f64::MIN, f64::max);
+        assert!(
+            best.rate >= top * (1.0 - 1e-12),
+            "{best:?}: the scan's {top}"
+        );
+    }
 }

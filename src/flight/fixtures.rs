@@ -1,0 +1,117 @@
+//! Test birds shared by the flight module's tests: the paper's pigeon,
+//! and birds of the randomised sweep of realistic birds whose climbs or
+//! limits once came out wrong (each named for what it exposes).
+
+use super::*;
+
+/// The rock pigeon of the paper's model (constant drag coefficients).
+pub(crate) fn pigeon() -> Bird {
+    Bird::paper(0.355, 0.67, 0.065)
+}
+
+/// The paper's stroke at 6 Hz, twist ratio `kappa` [-], the rest zero.
+pub(crate) fn stroke(kappa: f64) -> Stroke {
+    Stroke {
+        frequency_hz: 6.0,
+        twist_ratio: kappa,
+        ..Default::default()
+    }
+}
+
+/// A 0.40 kg passerine at twist ratio 0.85 with a sweep, in free flight
+/// with the paper's model (from a randomised sweep of realistic birds):
+/// climbing relieves its stall, so its climbs begin at about 8.41 m/s,
+/// below its minimum level speed (8.578 m/s, stall), and its best climb
+/// is where the stall and power limits cross at 8.499 m/s.
+pub(crate) fn relieved_stall_passerine() -> Flight {
+    use crate::physiology::BirdType;
+    let spec = BirdSpec {
+        bird_type: Some(BirdType::Passerine),
+        ..BirdSpec::new(0.396909, 1.064476, 0.081667)
+    };
+    let s = Stroke {
+        frequency_hz: 4.667049,
+        twist_ratio: 0.854809,
+        mean_twist_gradient: -0.243496,
+        mean_flap_angle: 0.0,
+        sweep_amplitude: -0.264162,
+        sweep_phase: 2.425171,
+    };
+    let bird = spec.resolve(s.frequency_hz).unwrap();
+    Flight::new(bird, s, 1.225, Mode::Free).unwrap()
+}
+
+/// A 12.7 g passerine at twist ratio 0.90 with a sweep and a mean flap
+/// angle, in free flight with the corrected model (from a randomised
+/// sweep of realistic birds; its level trims flap at about 1.45 rad):
+/// near 14.2 m/s its climbs are feasible at the fold of the thrust
+/// (about 0.005 rad) and again up to the power limit (about 0.1 rad),
+/// not between.
+pub(crate) fn windowed_passerine() -> Flight {
+    use crate::corrections::{Corrections, Model};
+    use crate::physiology::BirdType;
+    let spec = BirdSpec {
+        bird_type: Some(BirdType::Passerine),
+        ..BirdSpec::new(0.0127246, 0.172800, 0.00964814)
+    };
+    let s = Stroke {
+        frequency_hz: 15.375738,
+        twist_ratio: 0.896955,
+        mean_twist_gradient: 0.0,
+        mean_flap_angle: -0.281642,
+        sweep_amplitude: 0.266702,
+        sweep_phase: 0.414088,
+    };
+    let bird = spec.resolve(s.frequency_hz).unwrap();
+    Flight::new(bird, s, 1.225, Mode::Free)
+        .unwrap()
+        .with_model(Model::Corrected(Corrections::ALL))
+        .unwrap()
+}
+
+/// A 24 g seabird at twist ratio 0.93 in free flight with the paper's
+/// model (from a randomised sweep of realistic birds): near 5.64 m/s
+/// its climb jumps from the stall limit (2.2 m/s, 0.40 rad) to the
+/// power limit (4.72 m/s, 0.99 rad), and its free climb angles lie up
+/// to 0.92 rad below the tethered closed form's.
+pub(crate) fn windowed_seabird() -> Flight {
+    use crate::physiology::BirdType;
+    let spec = BirdSpec {
+        bird_type: Some(BirdType::Seabird),
+        ..BirdSpec::new(0.0240684, 0.285506, 0.0151461)
+    };
+    let s = Stroke {
+        frequency_hz: 16.059062,
+        twist_ratio: 0.932303,
+        ..Default::default()
+    };
+    let bird = spec.resolve(s.frequency_hz).unwrap();
+    Flight::new(bird, s, 1.225, Mode::Free).unwrap()
+}
+
+/// A 73 g bat at twist ratio 0.53 with a sweep, in free flight with the
+/// corrected model (from a randomised sweep of realistic birds; its
+/// climbs flap at about 1.3 rad): at 10.54 m/s a climb started from the
+/// last speeds of a grid is stall-limited at 0.35 m/s, one started
+/// afresh ends at the thrust's fold at 0.26 m/s (no trim is found above
+/// its angle from a fresh start).
+pub(crate) fn two_branch_bat() -> Flight {
+    use crate::corrections::{Corrections, Model};
+    use crate::physiology::BirdType;
+    let spec = BirdSpec {
+        bird_type: Some(BirdType::Bat),
+        ..BirdSpec::new(0.073193, 0.371635, 0.0305939)
+    };
+    let s = Stroke {
+        frequency_hz: 5.450919,
+        twist_ratio: 0.525322,
+        sweep_amplitude: -0.127258,
+        sweep_phase: 0.938746,
+        ..Default::default()
+    };
+    let bird = spec.resolve(s.frequency_hz).unwrap();
+    Flight::new(bird, s, 1.225, Mode::Free)
+        .unwrap()
+        .with_model(Model::Corrected(Corrections::ALL))
+        .unwrap()
+}
