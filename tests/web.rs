@@ -400,6 +400,37 @@ fn performance_twist_study_presets_round_trip() {
 }
 
 #[wasm_bindgen_test]
+fn a_speed_limit_where_the_trims_end_is_named_amplitude() {
+    // The pigeon at twist ratio 0.8 in the corrected model: below 12.14 m/s
+    // no flap amplitude up to π gives the thrust, while the lift is short
+    // of stall (tested in the core: flight::envelope::limits); the API
+    // names that limit "amplitude", and the paper's model's is "stall".
+    #[derive(Deserialize)]
+    #[serde(rename_all = "camelCase")]
+    struct Perf {
+        min_speed: Option<Limited>,
+    }
+    #[derive(Deserialize)]
+    #[serde(rename_all = "camelCase")]
+    struct Limited {
+        limited_by: String,
+    }
+    let min = |model: &'static str| -> String {
+        let v = wasm::flight_performance(obj(&[
+            ("bird", pigeon()),
+            ("wingbeat", stroke(0.8)),
+            ("mode", V::S("tethered")),
+            ("model", V::S(model)),
+        ]))
+        .unwrap();
+        let p: Perf = serde_wasm_bindgen::from_value(v).unwrap();
+        p.min_speed.unwrap().limited_by
+    };
+    assert_eq!(min("corrected"), "amplitude");
+    assert_eq!(min("paper"), "stall");
+}
+
+#[wasm_bindgen_test]
 fn nested_bad_inputs_are_named() {
     let perf =
         |pairs: &[(&'static str, V)]| message(wasm::flight_performance(obj(pairs)).unwrap_err());

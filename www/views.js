@@ -5,6 +5,13 @@ import { FIELDS } from "./fields.js";
 
 const $ = (sel) => document.querySelector(sel);
 
+// What each speed limit of the API means (`LimitedSpeed.limitedBy`), for the readouts' tooltips.
+const LIMIT_MEANS = {
+  stall: "The largest section |c_l| over span and wingbeat reaches c_l,max.",
+  power: "The power required reaches the power available.",
+  amplitude: "The level trims end here: beyond it no flap amplitude up to π gives the thrust and lift (the thrust's largest value falls short).",
+};
+
 export function envelopeNote(perf, v) {
   if (!perf.minSpeed || !perf.maxSpeed) return "no level flight";
   if (v < perf.minSpeed.value) return `below the ${perf.minSpeed.limitedBy} limit`;
@@ -26,13 +33,14 @@ export function impossibleWhy(perf) {
 export function showReadouts(r) {
   const p = r.perf;
   // "11.33 m/s (stall)": the value, then why, in a smaller line.
-  const set = (id, value, why) => {
+  const set = (id, value, why, title) => {
     const o = $(`#${id}`);
-    o.replaceChildren(`${value} `, el("span", { class: "why" }, `(${why})`));
+    o.replaceChildren(`${value} `, el("span", { class: "why", title }, `(${why})`));
   };
   const none = (why) => ["—", why];
-  set("min-speed", ...(p.minSpeed ? [`${fmt(p.minSpeed.value)} m/s`, p.minSpeed.limitedBy] : none(impossibleWhy(p))));
-  set("max-speed", ...(p.maxSpeed ? [`${fmt(p.maxSpeed.value)} m/s`, p.maxSpeed.limitedBy] : none(impossibleWhy(p))));
+  const limit = (s) => [`${fmt(s.value)} m/s`, s.limitedBy, LIMIT_MEANS[s.limitedBy]];
+  set("min-speed", ...(p.minSpeed ? limit(p.minSpeed) : none(impossibleWhy(p))));
+  set("max-speed", ...(p.maxSpeed ? limit(p.maxSpeed) : none(impossibleWhy(p))));
   // A characteristic speed the bird cannot fly is flagged, with the best flyable speed beside it.
   const flag = (f) => {
     if (!f || f.flyable) return "";

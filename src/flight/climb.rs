@@ -358,7 +358,9 @@ pub enum Limit {
     Stall,
     /// The climb angle reached the search limit (1.4 rad).
     Angle,
-    /// The flap amplitude reached π.
+    /// No flap amplitude up to π trims beyond: a climb at the largest
+    /// thrust the wing gives (the fold of ⟨T⟩(Φ)) or at Φ = π, or a speed
+    /// limit where the level trims end.
     Amplitude,
 }
 

@@ -11,6 +11,7 @@ use crate::solve;
 use std::cell::RefCell;
 
 mod best_climb;
+mod limits;
 use best_climb::best_climb_crossing;
 
 /// A speed and the limit that sets it.
@@ -18,7 +19,8 @@ use best_climb::best_climb_crossing;
 pub struct LimitedSpeed {
     /// Airspeed [m/s].
     pub value: f64,
-    /// The limit that sets it.
+    /// The limit that sets it: power, stall, or amplitude where the level
+    /// trims end there ([`Limit::Amplitude`]).
     pub limited_by: Limit,
 }
 
@@ -92,71 +94,6 @@ impl Flight {
             self.trim_warm(v, 0.0, at.as_ref(), Some(level)),
             self.climb_from_at(v, start, at.as_ref()),
         )
-    }
-
-    /// Level-flight margins at v: power available − required [W] and
-    /// c_l,max − largest |c_l| [-] (positive = feasible).
-    pub(super) fn level_margins(&self, v: f64) -> (f64, f64) {
-        self.level_margins_warm(v, &mut None)
-    }
-
-    /// [`Flight::level_margins`] with the trim started from `level` (the
-    /// corrected model's last trims of a search; updated).
-    fn level_margins_warm(&self, v: f64, level: &mut Option<TrimStart>) -> (f64, f64) {
-        self.margins_of(self.trim_warm(v, 0.0, None, Some(level)).ok().as_ref())
-    }
-
-    /// The margins of [`Flight::level_margins`] of the level trim `trim`
-    /// (−1 each where there is none).
-    fn margins_of(&self, trim: Option<&Trim>) -> (f64, f64) {
-        match trim {
-            Some(t) => (
-                self.bird.power_available_w - t.power_required,
-                self.bird.max_lift_coefficient - t.max_section_lift,
-            ),
-            None => (-1.0, -1.0),
-        }
-    }
-
-    /// Level-flight margin: the smaller of the relative power and stall
-    /// margins (≥ 0 where level flight is possible), and which one it is,
-    /// the trim started from `level` (updated).
-    fn level_margin(&self, v: f64, level: &mut Option<TrimStart>) -> (f64, Limit) {
-        self.relative_margin(self.level_margins_warm(v, level))
-    }
-
-    /// The smaller of the relative margins of `(power, stall)` margins
-    /// ([`Flight::level_margins`]) and which one it is.
-    fn relative_margin(&self, (p, s): (f64, f64)) -> (f64, Limit) {
-        let p = p / self.bird.power_available_w.max(1e-12);
-        let s = s / self.bird.max_lift_coefficient;
-        if p <= s {
-            (p, Limit::Power)
-        } else {
-            (s, Limit::Stall)
-        }
-    }
-
-    /// A speed where level flight is possible, to bracket the speed limits
-    /// from: the best climb's `v_best` where it is, else the scan's speed
-    /// (`speeds`, their relative level `margins`) of the largest margin,
-    /// where that is not negative, else `v_best`. Climbing can relieve a
-    /// stall that level flight meets (the lift needed falls as cos γ), so a
-    /// bird's best climb can lie below its minimum level speed. Where the
-    /// scan's speeds either side of `v_best` can fly level, no trim is
-    /// needed to tell.
-    fn level_anchor(&self, v_best: f64, speeds: &[f64], margins: &[f64]) -> f64 {
-        let i = speeds.partition_point(|&v| v < v_best);
-        let flies = |k: usize| margins.get(k).is_some_and(|&m| m >= 0.0);
-        if (i > 0 && flies(i - 1) && flies(i))
-            || self.relative_margin(self.level_margins(v_best)).0 >= 0.0
-        {
-            return v_best;
-        }
-        match margins.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)) {
-            Some((k, &m)) if m >= 0.0 => speeds[k],
-            _ => v_best,
-        }
     }
 
     /// The characteristic speeds, each solved (not read off a grid): the
@@ -254,12 +191,8 @@ impl Flight {
                 let margin_above = |v: f64| self.level_margin(v, &mut above.borrow_mut()).0;
                 // Which limit binds at the speed found, by a trim started
                 // from that search's last ones (it closed in on the speed).
-                let limit_at = |v: f64, search: &RefCell<Option<TrimStart>>| LimitedSpeed {
-                    value: v,
-                    limited_by: self.level_margin(v, &mut search.borrow_mut()).1,
-                };
-                let below_at = |v: f64| limit_at(v, &below);
-                let above_at = |v: f64| limit_at(v, &above);
+                let below_at = |v: f64| self.limit_at(v, -1.0, &mut below.borrow_mut());
+                let above_at = |v: f64| self.limit_at(v, 1.0, &mut above.borrow_mut());
                 let known = |i: usize| (speeds[i], margins[i]);
                 min_speed = Some(
                     match (0..SCAN_POINTS).rposition(|i| speeds[i] < v_in && margins[i] < 0.0) {

@@ -9,7 +9,7 @@ use super::arrays::{self, JsArray};
 use super::bird::{flight_model_of, AirInput, BirdInput, ModeInput, ModelInput, StrokeInput};
 use super::{from_js, js_err, to_js, whole_number};
 use crate::error::check;
-use crate::flight::{self, Cost, Envelope, Flight, Limit, LimitedSpeed};
+use crate::flight::{self, Cost, Envelope, Flight, LimitedSpeed};
 use crate::spec;
 use crate::validity::{Warning, Warnings};
 
@@ -22,8 +22,8 @@ const TS_PERFORMANCE: &str = r#"
 export interface LimitedSpeed {
   /** Airspeed [m/s]. */
   value: number;
-  /** The binding limit. */
-  limitedBy: "stall" | "power";
+  /** The binding limit: the largest section lift reaches c_l,max ("stall"), the power required reaches the power available ("power"), or the level trims end there, no flap amplitude up to π giving the thrust and lift ("amplitude"). */
+  limitedBy: "stall" | "power" | "amplitude";
 }
 
 /** Evenly spaced airspeeds. */
@@ -190,14 +190,11 @@ pub(super) struct LimitedSpeedOutput {
     limited_by: &'static str,
 }
 
-/// A speed limit for JS (stall or power).
+/// A speed limit for JS (stall, power or amplitude).
 pub(super) fn limited(s: Option<LimitedSpeed>) -> Option<LimitedSpeedOutput> {
     s.map(|s| LimitedSpeedOutput {
         value: s.value,
-        limited_by: match s.limited_by {
-            Limit::Stall => "stall",
-            _ => "power",
-        },
+        limited_by: s.limited_by.name(),
     })
 }
 
