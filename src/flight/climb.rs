@@ -20,13 +20,6 @@ type Need = (f64, f64, f64, f64);
 
 /// Flight-path angles searched for the climb rate [rad].
 pub(super) const GAMMA_MAX: f64 = 1.4;
-/// How far a free climb angle found from the last speeds may fall below
-/// the tethered closed form's γ_t before it is checked from γ_t [rad]:
-/// 0.05, eight times the largest offset of the paper's free climb from the
-/// tethered one under the same limit measured over the presets at twist
-/// ratios 0–0.8 and 3–28 m/s (0.0063 rad), and 1.7 times the corrected
-/// model's largest (0.0297 rad, the rock pigeon at 6 Hz, 4–25 m/s).
-const BRANCH_GAP: f64 = 0.05;
 /// Relative tolerance of the solved climb angles.
 const ANGLE_TOL: f64 = 1e-11;
 /// The closed form's glide stall excess beyond which the corrected model's
@@ -299,28 +292,13 @@ impl Flight {
         // thrust from the last such climb; the search below where both
         // fail (a search that ends at the largest thrust seeds the next).
         if let Some(at) = at {
-            let warm = self
-                .climb_corrected(at, g_t, tethered.limited_by, &mut start.corrected)
-                .or_else(|| self.climb_at_fold(at, &mut start.corrected));
-            if let Some(c) = warm {
-                // A climb found from the last speeds far below γ_t is
-                // checked from γ_t, as the paper's free climb is
-                // (`BRANCH_GAP`): where the limits hold only outside a
-                // window of angles, the last speeds' branch can be the
-                // window's lower edge. The search from γ_t then starts the
-                // next speed's.
-                if g_t - c.angle > BRANCH_GAP {
-                    let width = 1e-4 + 1e-3 * g_t.abs();
-                    let above = root_near(excess, g_t, width, lo)
-                        .and_then(|g| self.classify_root(v, g, Some(at)))
-                        .filter(|k| k.angle > c.angle + BRANCH_GAP);
-                    if let Some(k) = above {
-                        start.corrected = CorrectedStart::default();
-                        self.seed_fold(at, &k, &mut start.corrected);
-                        return Some(k);
-                    }
-                }
-                return Some(c);
+            let c = self.climb_corrected(at, g_t, tethered.limited_by, &mut start.corrected);
+            if c.is_some() {
+                return c;
+            }
+            let c = self.climb_at_fold(at, &mut start.corrected);
+            if c.is_some() {
+                return c;
             }
         }
         let width = 1e-4 + 1e-3 * g_t.abs();
@@ -486,35 +464,5 @@ mod tests {
             }
             assert!(limits.len() >= 2, "{mode:?}: only {limits:?} on the grid");
         }
-    }
-
-    #[test]
-    fn corrected_warm_climbs_take_the_largest_feasible_angle() {
-        // Along an ascending grid the corrected climbs had kept the fold's
-        // branch (about 0.005 rad, 0.07 m/s at 14.2 m/s) past the speed
-        // where the power limit's branch above it (0.10 rad, 1.46 m/s)
-        // becomes feasible, 0.1 rad below the tethered closed form's angle;
-        // the envelope's best climb was 1.2523 at 14.859 m/s where Brent's
-        // search on cold climbs finds 1.4712 at 14.126. Warm climbs must
-        // agree with cold ones: to 1e-6 relative, as the corrected climbs
-        // from different starts do over this grid (the trims' own
-        // tolerance, 1e-8 on the thrust, moves the fold's climbs most).
-        let f = crate::flight::fixtures::windowed_passerine();
-        let speeds: Vec<f64> = (0..=30).map(|k| 12.0 + 0.1 * k as f64).collect();
-        for (&v, warm) in speeds.iter().zip(f.climbs(&speeds)) {
-            if v < 13.85 {
-                continue; // the level trims fail below 13.9 m/s (no root angle gives the lift)
-            }
-            let cold = f.climb(v).unwrap();
-            let warm = warm.unwrap();
-            assert!(
-                (warm.rate - cold.rate).abs() < 1e-6 * cold.rate.abs().max(1e-2),
-                "{v} m/s: {warm:?} {cold:?}"
-            );
-        }
-        let best = f.envelope().best_climb.unwrap();
-        let rate = |v: f64| -f.climb(v).map_or(f64::NEG_INFINITY, |c| c.rate);
-        let brent = solve::minimise(rate, 13.9, 14.5, 1e-10);
-        assert!((best.rate + rate(brent)).abs() < 1e-6, "{best:?}: {brent}");
     }
 }

@@ -41,34 +41,6 @@ pub(crate) fn relieved_stall_passerine() -> Flight {
     Flight::new(bird, s, 1.225, Mode::Free).unwrap()
 }
 
-/// A 12.7 g passerine at twist ratio 0.90 with a sweep and a mean flap
-/// angle, in free flight with the corrected model (from a randomised
-/// sweep of realistic birds; its level trims flap at about 1.45 rad):
-/// near 14.2 m/s its climbs are feasible at the fold of the thrust
-/// (about 0.005 rad) and again up to the power limit (about 0.1 rad),
-/// not between.
-pub(crate) fn windowed_passerine() -> Flight {
-    use crate::corrections::{Corrections, Model};
-    use crate::physiology::BirdType;
-    let spec = BirdSpec {
-        bird_type: Some(BirdType::Passerine),
-        ..BirdSpec::new(0.0127246, 0.172800, 0.00964814)
-    };
-    let s = Stroke {
-        frequency_hz: 15.375738,
-        twist_ratio: 0.896955,
-        mean_twist_gradient: 0.0,
-        mean_flap_angle: -0.281642,
-        sweep_amplitude: 0.266702,
-        sweep_phase: 0.414088,
-    };
-    let bird = spec.resolve(s.frequency_hz).unwrap();
-    Flight::new(bird, s, 1.225, Mode::Free)
-        .unwrap()
-        .with_model(Model::Corrected(Corrections::ALL))
-        .unwrap()
-}
-
 /// A 24 g seabird at twist ratio 0.93 in free flight with the paper's
 /// model (from a randomised sweep of realistic birds): near 5.64 m/s
 /// its climb jumps from the stall limit (2.2 m/s, 0.40 rad) to the

@@ -5,10 +5,17 @@
 //! tethered angle where that offset holds a lower root.
 
 use super::search::{excess_of, root_near};
-use super::{Track, BRANCH_GAP, GAMMA_MAX};
+use super::{Track, GAMMA_MAX};
 use crate::flight::free::{FreeCycle, Frozen};
 use crate::flight::trim::amplitude_for;
 use crate::flight::{Climb, Flight};
+
+/// How far a free climb angle found from the last speeds may fall below
+/// the tethered closed form's before it is checked from that one [rad]:
+/// 0.05, eight times the largest offset of a free climb from the tethered
+/// one under the same limit measured over the presets at twist ratios
+/// 0–0.8 and 3–28 m/s (0.0063 rad).
+const BRANCH_GAP: f64 = 0.05;
 
 impl Flight {
     /// The free climb of the paper's model, from the tethered climb angle
