@@ -3,6 +3,7 @@
 //! limits once came out wrong (each named for what it exposes).
 
 use super::*;
+use crate::physiology::BirdType;
 
 /// The rock pigeon of the paper's model (constant drag coefficients).
 pub(crate) fn pigeon() -> Bird {
@@ -18,17 +19,28 @@ pub(crate) fn stroke(kappa: f64) -> Stroke {
     }
 }
 
+/// A bird of the randomised sweep of realistic birds: of type `kind`,
+/// `(mass [kg], span [m], area [m²])` with the physiology's defaults,
+/// flying `stroke` in free flight at sea level in the paper's model.
+pub(crate) fn swept_bird(
+    kind: BirdType,
+    (mass, span, area): (f64, f64, f64),
+    stroke: Stroke,
+) -> Flight {
+    let spec = BirdSpec {
+        bird_type: Some(kind),
+        ..BirdSpec::new(mass, span, area)
+    };
+    let bird = spec.resolve(stroke.frequency_hz).unwrap();
+    Flight::new(bird, stroke, 1.225, Mode::Free).unwrap()
+}
+
 /// A 0.40 kg passerine at twist ratio 0.85 with a sweep, in free flight
 /// with the paper's model (from a randomised sweep of realistic birds):
 /// climbing relieves its stall, so its climbs begin at about 8.41 m/s,
 /// below its minimum level speed (8.578 m/s, stall), and its best climb
 /// is where the stall and power limits cross at 8.499 m/s.
 pub(crate) fn relieved_stall_passerine() -> Flight {
-    use crate::physiology::BirdType;
-    let spec = BirdSpec {
-        bird_type: Some(BirdType::Passerine),
-        ..BirdSpec::new(0.396909, 1.064476, 0.081667)
-    };
     let s = Stroke {
         frequency_hz: 4.667049,
         twist_ratio: 0.854809,
@@ -37,8 +49,7 @@ pub(crate) fn relieved_stall_passerine() -> Flight {
         sweep_amplitude: -0.264162,
         sweep_phase: 2.425171,
     };
-    let bird = spec.resolve(s.frequency_hz).unwrap();
-    Flight::new(bird, s, 1.225, Mode::Free).unwrap()
+    swept_bird(BirdType::Passerine, (0.396909, 1.064476, 0.081667), s)
 }
 
 /// A 24 g seabird at twist ratio 0.93 in free flight with the paper's
@@ -47,18 +58,12 @@ pub(crate) fn relieved_stall_passerine() -> Flight {
 /// power limit (4.72 m/s, 0.99 rad), and its free climb angles lie up
 /// to 0.92 rad below the tethered closed form's.
 pub(crate) fn windowed_seabird() -> Flight {
-    use crate::physiology::BirdType;
-    let spec = BirdSpec {
-        bird_type: Some(BirdType::Seabird),
-        ..BirdSpec::new(0.0240684, 0.285506, 0.0151461)
-    };
     let s = Stroke {
         frequency_hz: 16.059062,
         twist_ratio: 0.932303,
         ..Default::default()
     };
-    let bird = spec.resolve(s.frequency_hz).unwrap();
-    Flight::new(bird, s, 1.225, Mode::Free).unwrap()
+    swept_bird(BirdType::Seabird, (0.0240684, 0.285506, 0.0151461), s)
 }
 
 /// A 73 g bat at twist ratio 0.53 with a sweep, in free flight with the
@@ -69,11 +74,6 @@ pub(crate) fn windowed_seabird() -> Flight {
 /// its angle from a fresh start).
 pub(crate) fn two_branch_bat() -> Flight {
     use crate::corrections::{Corrections, Model};
-    use crate::physiology::BirdType;
-    let spec = BirdSpec {
-        bird_type: Some(BirdType::Bat),
-        ..BirdSpec::new(0.073193, 0.371635, 0.0305939)
-    };
     let s = Stroke {
         frequency_hz: 5.450919,
         twist_ratio: 0.525322,
@@ -81,9 +81,7 @@ pub(crate) fn two_branch_bat() -> Flight {
         sweep_phase: 0.938746,
         ..Default::default()
     };
-    let bird = spec.resolve(s.frequency_hz).unwrap();
-    Flight::new(bird, s, 1.225, Mode::Free)
-        .unwrap()
+    swept_bird(BirdType::Bat, (0.073193, 0.371635, 0.0305939), s)
         .with_model(Model::Corrected(Corrections::ALL))
         .unwrap()
 }

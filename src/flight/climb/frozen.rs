@@ -116,7 +116,7 @@ impl Flight {
 
 #[cfg(test)]
 mod tests {
-    use crate::flight::{Flight, Mode, Stroke};
+    use crate::flight::Stroke;
 
     #[test]
     fn warm_free_climbs_take_the_largest_feasible_angle() {
@@ -131,12 +131,7 @@ mod tests {
         // must agree with cold climbs, and the envelope's best climb is the
         // jump's top (the envelope had 5.2057 at 7.0211 m/s, and 5.2075 at
         // 7.0120 before the best climb's crossing search).
-        use crate::flight::BirdSpec;
         use crate::physiology::BirdType;
-        let spec = BirdSpec {
-            bird_type: Some(BirdType::Passerine),
-            ..BirdSpec::new(0.011844, 0.23370, 0.0054892)
-        };
         let s = Stroke {
             frequency_hz: 19.9047,
             twist_ratio: 0.94418,
@@ -145,8 +140,11 @@ mod tests {
             sweep_amplitude: -0.073664,
             sweep_phase: -2.82705,
         };
-        let bird = spec.resolve(s.frequency_hz).unwrap();
-        let f = Flight::new(bird, s, 1.225, Mode::Free).unwrap();
+        let f = crate::flight::fixtures::swept_bird(
+            BirdType::Passerine,
+            (0.011844, 0.23370, 0.0054892),
+            s,
+        );
         let speeds: Vec<f64> = (0..=12).map(|k| 6.99 + 0.0025 * k as f64).collect();
         let mut limits = std::collections::BTreeSet::new();
         for (&v, warm) in speeds.iter().zip(f.climbs(&speeds)) {

@@ -184,7 +184,7 @@ pub(super) fn excess_of(excesses: Result<(f64, f64), NoTrim>, g0: f64, g: f64) -
 #[cfg(test)]
 mod tests {
     use crate::corrections::{Corrections, Model};
-    use crate::flight::{BirdSpec, Flight, Mode, NoTrim, Stroke};
+    use crate::flight::{Flight, Mode, NoTrim, Stroke};
     use crate::physiology::BirdType;
 
     /// A bird of a randomised sweep over realistic sizes and strokes (of
@@ -192,13 +192,7 @@ mod tests {
     /// corrected model.
     fn swept(bird: (BirdType, f64, f64, f64), stroke: Stroke) -> Flight {
         let (kind, mass, span, area) = bird;
-        let spec = BirdSpec {
-            bird_type: Some(kind),
-            ..BirdSpec::new(mass, span, area)
-        };
-        let bird = spec.resolve(stroke.frequency_hz).unwrap();
-        Flight::new(bird, stroke, 1.225, Mode::Free)
-            .unwrap()
+        crate::flight::fixtures::swept_bird(kind, (mass, span, area), stroke)
             .with_model(Model::Corrected(Corrections::ALL))
             .unwrap()
     }
