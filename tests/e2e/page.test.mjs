@@ -56,6 +56,22 @@ test("the page loads without console errors, failed or external requests; every 
   }
 });
 
+test("each speed limit names its limit, with what it means in a tooltip (the amplitude limit where the trims end)", async () => {
+  // The rock pigeon at κ = 0.8 in the corrected model: below its minimum
+  // speed no flap amplitude gives the thrust (flight::envelope::limits).
+  const { page } = await openPage(env.chrome.context, env.server, { hash: "#p=rock_pigeon&k=0.8&model=corrected&mode=tethered" });
+  try {
+    const r = await readouts(page);
+    assert.match(r["min-speed"], /^\d+\.\d+ m\/s \(amplitude\)$/);
+    assert.match(r["max-speed"], /\(power\)$/);
+    const title = (id) => page.evaluate((sel) => document.querySelector(`${sel} .why`)?.getAttribute("title"), `#${id}`);
+    assert.match(await title("min-speed"), /no flap amplitude up to π gives the thrust/);
+    assert.match(await title("max-speed"), /power required reaches the power available/);
+  } finally {
+    await page.close();
+  }
+});
+
 test("more mass raises the minimum-power speed and lowers the best climb rate", async () => {
   const { page, log } = await openPage(env.chrome.context, env.server);
   try {
