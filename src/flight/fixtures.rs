@@ -35,6 +35,18 @@ pub(crate) fn swept_bird(
     Flight::new(bird, stroke, 1.225, Mode::Free).unwrap()
 }
 
+/// [`swept_bird`] with the corrected model.
+pub(crate) fn swept_corrected_bird(
+    kind: BirdType,
+    bird: (f64, f64, f64),
+    stroke: Stroke,
+) -> Flight {
+    use crate::corrections::{Corrections, Model};
+    swept_bird(kind, bird, stroke)
+        .with_model(Model::Corrected(Corrections::ALL))
+        .unwrap()
+}
+
 /// A 0.40 kg passerine at twist ratio 0.85 with a sweep, in free flight
 /// with the paper's model (from a randomised sweep of realistic birds):
 /// climbing relieves its stall, so its climbs begin at about 8.41 m/s,
@@ -73,7 +85,6 @@ pub(crate) fn windowed_seabird() -> Flight {
 /// afresh ends at the thrust's fold at 0.26 m/s (no trim is found above
 /// its angle from a fresh start).
 pub(crate) fn two_branch_bat() -> Flight {
-    use crate::corrections::{Corrections, Model};
     let s = Stroke {
         frequency_hz: 5.450919,
         twist_ratio: 0.525322,
@@ -81,7 +92,5 @@ pub(crate) fn two_branch_bat() -> Flight {
         sweep_phase: 0.938746,
         ..Default::default()
     };
-    swept_bird(BirdType::Bat, (0.073193, 0.371635, 0.0305939), s)
-        .with_model(Model::Corrected(Corrections::ALL))
-        .unwrap()
+    swept_corrected_bird(BirdType::Bat, (0.073193, 0.371635, 0.0305939), s)
 }

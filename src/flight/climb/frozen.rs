@@ -51,6 +51,8 @@ impl Flight {
         let cold = (g_t, 1e-4 + 1e-3 * g_t.abs());
         let warm = offset.predict(v).map(|d| {
             let moved = offset.last.map_or(0.0, |(_, last)| (d - last).abs());
+            // Within the angles searched: the first round freezes the
+            // cycle at this angle (`root_near` keeps its own start there).
             let g = (g_t + d).max(lo).min(GAMMA_MAX);
             (g, (1e-3 * moved).max(1e-10 * (1.0 + g_t.abs())))
         });

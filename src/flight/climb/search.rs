@@ -183,19 +183,9 @@ pub(super) fn excess_of(excesses: Result<(f64, f64), NoTrim>, g0: f64, g: f64) -
 
 #[cfg(test)]
 mod tests {
-    use crate::corrections::{Corrections, Model};
+    use crate::flight::fixtures::swept_corrected_bird;
     use crate::flight::{Flight, Mode, NoTrim, Stroke};
     use crate::physiology::BirdType;
-
-    /// A bird of a randomised sweep over realistic sizes and strokes (of
-    /// mass `mass` [kg], span [m] and area [m²]) in free flight with the
-    /// corrected model.
-    fn swept(bird: (BirdType, f64, f64, f64), stroke: Stroke) -> Flight {
-        let (kind, mass, span, area) = bird;
-        crate::flight::fixtures::swept_bird(kind, (mass, span, area), stroke)
-            .with_model(Model::Corrected(Corrections::ALL))
-            .unwrap()
-    }
 
     #[test]
     fn the_sweeps_surplus_thrust_is_no_trim_and_no_climb() {
@@ -215,7 +205,7 @@ mod tests {
             sweep_amplitude: -0.238,
             sweep_phase: 0.004,
         };
-        let f = swept((BirdType::Seabird, 0.546, 1.153, 0.1444), stroke);
+        let f = swept_corrected_bird(BirdType::Seabird, (0.546, 1.153, 0.1444), stroke);
         assert_eq!(f.trim(160.0, 0.0), Err(NoTrim::SweepThrust));
         assert!(NoTrim::SweepThrust
             .explain(160.0, 0.0)
@@ -259,7 +249,7 @@ mod tests {
             sweep_amplitude: -0.2738,
             sweep_phase: -0.409,
         };
-        let f = swept((BirdType::Seabird, 0.2157, 0.888, 0.0550), stroke);
+        let f = swept_corrected_bird(BirdType::Seabird, (0.2157, 0.888, 0.0550), stroke);
         for v in [40.0, 47.05, 60.0] {
             assert_eq!(f.climb(v), None, "{v} m/s");
         }
@@ -277,7 +267,7 @@ mod tests {
             sweep_amplitude: -0.20440,
             sweep_phase: 2.27919,
         };
-        let f = swept((BirdType::Other, 0.015249, 0.17667, 0.010908), stroke);
+        let f = swept_corrected_bird(BirdType::Other, (0.015249, 0.17667, 0.010908), stroke);
         assert_eq!(f.climb(54.48), None);
         let e = f.envelope();
         let (lo, hi) = (e.min_speed.unwrap().value, e.max_speed.unwrap().value);
@@ -301,7 +291,7 @@ mod tests {
             sweep_amplitude: -0.25601,
             sweep_phase: 1.31077,
         };
-        let f = swept((BirdType::Bat, 0.037116, 0.24635, 0.019033), bat);
+        let f = swept_corrected_bird(BirdType::Bat, (0.037116, 0.24635, 0.019033), bat);
         let jump = f.trim(36.513, 0.0);
         assert!(
             matches!(jump, Err(NoTrim::Jump(phi)) if phi > 2.0),
@@ -332,7 +322,7 @@ mod tests {
             sweep_amplitude: -0.28141,
             sweep_phase: 0.21847,
         };
-        let f = swept((BirdType::Bat, 1.6603, 1.1177, 0.20209), big);
+        let f = swept_corrected_bird(BirdType::Bat, (1.6603, 1.1177, 0.20209), big);
         let steep = f.trim(200.0, 1.4);
         assert!(
             matches!(steep, Err(NoTrim::Jump(_) | NoTrim::Energy(_))),

@@ -44,7 +44,7 @@ pub(super) fn best_climb_crossing(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::flight::{Bird, Flight, Mode, Stroke};
+    use crate::flight::{Flight, Mode};
 
     #[test]
     fn best_climb_at_a_crossing_of_limits_is_the_kink() {
@@ -57,15 +57,10 @@ mod tests {
         // in on a kink to that tolerance; the crossing search lands within
         // its own 1e-10 of the kink). Paper and corrected, both modes.
         use crate::corrections::{Corrections, Model};
-        let b = Bird::paper(0.355, 0.67, 0.065);
-        let st = Stroke {
-            frequency_hz: 6.0,
-            twist_ratio: 0.5,
-            ..Default::default()
-        };
+        use crate::flight::fixtures::{pigeon, stroke};
         for mode in [Mode::Tethered, Mode::Free] {
             for model in [Model::Paper, Model::Corrected(Corrections::ALL)] {
-                let f = Flight::new(b, st, 1.225, mode)
+                let f = Flight::new(pigeon(), stroke(0.5), 1.225, mode)
                     .unwrap()
                     .with_model(model)
                     .unwrap();

@@ -12,13 +12,7 @@ impl Flight {
     /// Level-flight margins at v: power available − required [W] and
     /// c_l,max − largest |c_l| [-] (positive = feasible).
     pub(in crate::flight) fn level_margins(&self, v: f64) -> (f64, f64) {
-        self.level_margins_warm(v, &mut None)
-    }
-
-    /// [`Flight::level_margins`] with the trim started from `level` (the
-    /// corrected model's last trims of a search; updated).
-    fn level_margins_warm(&self, v: f64, level: &mut Option<TrimStart>) -> (f64, f64) {
-        self.margins_of(self.trim_warm(v, 0.0, None, Some(level)).ok().as_ref())
+        self.margins_of(self.trim_warm(v, 0.0, None, Some(&mut None)).ok().as_ref())
     }
 
     /// The margins of [`Flight::level_margins`] of the level trim `trim`
