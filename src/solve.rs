@@ -128,12 +128,28 @@ pub fn minimise(f: impl FnMut(f64) -> f64, a: f64, b: f64, tol: f64) -> f64 {
 /// [`minimise`] and f at the minimiser it returns, the best point it
 /// evaluated (the last of equal values: it moves to a point no worse),
 /// without evaluating it again.
-pub fn minimise_with_value(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, tol: f64) -> (f64, f64) {
+pub fn minimise_with_value(f: impl FnMut(f64) -> f64, a: f64, b: f64, tol: f64) -> (f64, f64) {
+    minimise_until(f, a, b, tol, f64::NEG_INFINITY)
+}
+
+/// [`minimise_with_value`] that stops at the first point where f is at or
+/// below `enough` (that point and its value): for a caller that needs only
+/// a point below a level, not the minimiser.
+pub fn minimise_until(
+    mut f: impl FnMut(f64) -> f64,
+    a: f64,
+    b: f64,
+    tol: f64,
+    enough: f64,
+) -> (f64, f64) {
     const GOLDEN: f64 = 0.381_966_011_250_105_1; // (3 − √5)/2
     let (mut a, mut b) = (a.min(b), a.max(b));
     let mut x = a + GOLDEN * (b - a);
     let (mut w, mut v) = (x, x);
     let mut fx = f(x);
+    if fx <= enough {
+        return (x, fx);
+    }
     let (mut fw, mut fv) = (fx, fx);
     // The last step d and the one before it, e.
     let (mut d, mut e) = (0.0f64, 0.0f64);
@@ -181,6 +197,9 @@ pub fn minimise_with_value(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, tol: f
             x + tol1.copysign(d)
         };
         let fu = f(u);
+        if fu <= enough {
+            return (u, fu);
+        }
         if fu <= fx {
             if u >= x {
                 a = x;
@@ -442,6 +461,25 @@ mod tests {
         assert_eq!(r, s);
         assert_eq!(calls.get(), n - 1, "{n} calls by root");
         assert!((r.exp() - 3.0 + 0.2 * r * r).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_minimisation_until_a_level_stops_at_the_first_point_below_it() {
+        // (x − 1)² − 0.01 on [0, 3]: the first point at or below 0 ends
+        // the search, before the minimum is found to 1e-10; with no level
+        // it is `minimise_with_value`, the same point and value.
+        let calls = std::cell::Cell::new(0);
+        let f = |x: f64| {
+            calls.set(calls.get() + 1);
+            (x - 1.0).powi(2) - 0.01
+        };
+        let (x, fx) = minimise_until(f, 0.0, 3.0, 1e-10, 0.0);
+        let n = calls.replace(0);
+        assert!(fx <= 0.0 && fx == f(x), "{x} {fx}");
+        calls.set(0);
+        let full = minimise_with_value(f, 0.0, 3.0, 1e-10);
+        assert!(n < calls.get(), "{n} against {}", calls.get());
+        assert_eq!(minimise_until(f, 0.0, 3.0, 1e-10, f64::NEG_INFINITY), full);
     }
 
     #[test]

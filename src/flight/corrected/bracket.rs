@@ -27,10 +27,10 @@ const HUMP_MARGIN: f64 = 1e-3;
 /// falls from one step to the next, ⟨T⟩(Φ) has passed a maximum between
 /// them (a hump: it rose to the step before), and the thrust may suffice
 /// only in a window narrower than a step around it (next to a fold of the
-/// trims): the maximum is found (Brent's method, to 1e-3 in Φ where the
-/// excess is stationary, and to 1e-6 where that leaves the maximum within
-/// 1e-3 of the need below zero) and, if the thrust suffices there, the
-/// root is bracketed below it.
+/// trims): the maximum is searched for (Brent's method, to 1e-3 in Φ where
+/// the excess is stationary, and to 1e-6 where that leaves the maximum
+/// within 1e-3 of the need below zero) until a point where the thrust
+/// suffices, and the root is bracketed below that point.
 pub(super) fn bracketed_amplitude(
     mut excess: impl FnMut(f64) -> f64,
     start: f64,
@@ -42,7 +42,7 @@ pub(super) fn bracketed_amplitude(
     // The last two points of the growth, (Φ, excess), before `hi`.
     let (mut before, mut lo) = ((0.0, f0), (0.0, f0));
     let mut hi = start.max(1e-6);
-    loop {
+    let f_hi = loop {
         // NaN: no root angle within ±π/2 gives the lift at this Φ, and the
         // flap's tilt takes more of it at larger Φ.
         let f = excess(hi);
@@ -50,7 +50,7 @@ pub(super) fn bracketed_amplitude(
             return Err(NoTrim::Lift);
         }
         if f >= 0.0 {
-            break;
+            break f;
         }
         let hump = lo.0 > 0.0 && lo.1 > before.1 && lo.1 > f;
         if hump {
@@ -69,7 +69,8 @@ pub(super) fn bracketed_amplitude(
                         -e
                     }
                 };
-                let (top, neg_best) = solve::minimise_with_value(neg, before.0, hi, tol);
+                // Any point of positive excess brackets the root.
+                let (top, neg_best) = solve::minimise_until(neg, before.0, hi, tol, 0.0);
                 (top, -neg_best)
             };
             let (mut top, mut best) = top_of(HUMP_COARSE);
@@ -77,8 +78,18 @@ pub(super) fn bracketed_amplitude(
                 (top, best) = top_of(1e-6);
             }
             if best >= 0.0 {
-                let left = if top > lo.0 { lo.0 } else { before.0 };
-                return solve::root(excess, left, top, 1e-13).ok_or(NoTrim::Lift);
+                let left = if top > lo.0 { lo } else { before };
+                // Near the top the excess is about best − c·(Φ − top)²,
+                // on which regula falsi creeps where best is small (next
+                // to a fold, a near-double root: 15 of its 28 steps at the
+                // rock pigeon's κ = 0.8). √best − √(best − excess) has the
+                // same root and sign, and is about linear in Φ there.
+                let lin = |e: f64| {
+                    let d = best - e;
+                    best.sqrt() - d.signum() * d.abs().sqrt()
+                };
+                let (a, b) = ((left.0, lin(left.1)), (top, lin(best)));
+                return solve::root_from(|p| lin(excess(p)), a, b, 1e-13).ok_or(NoTrim::Lift);
             }
         }
         if hi >= wingbeat::FLAP_AMPLITUDE_MAX {
@@ -86,9 +97,9 @@ pub(super) fn bracketed_amplitude(
         }
         (before, lo) = (lo, (hi, f));
         hi = (BRACKET_GROWTH * hi).min(wingbeat::FLAP_AMPLITUDE_MAX);
-    }
+    };
     // The root search fails only on a NaN inside the bracket (as above).
-    solve::root(excess, lo.0, hi, 1e-13).ok_or(NoTrim::Lift)
+    solve::root_from(excess, lo, (hi, f_hi), 1e-13).ok_or(NoTrim::Lift)
 }
 
 /// The corrected trim's root angle, if one was found (NaN: none gives the
@@ -123,6 +134,20 @@ mod tests {
         let narrow = |p: f64| 1e-16 - (p - 0.7).powi(4);
         let phi = bracketed_amplitude(narrow, 0.4).unwrap();
         assert!((phi - (0.7 - 1e-4)).abs() < 1e-10, "{phi}");
+        // A window 2e-6 wide, its top 1e-12 above the need (next to a
+        // fold, where the two roots nearly merge): its smaller end, 0.7 −
+        // 1e-6, to the root's tolerance, in at most 14 evaluations.
+        // Regula falsi on the excess itself crept towards it from the top
+        // and took 35 (10 now: 4 growth steps, 4 for the top, 2 for the
+        // root, on which the linearised excess is exactly linear).
+        let calls = std::cell::Cell::new(0);
+        let fold = |p: f64| {
+            calls.set(calls.get() + 1);
+            1e-12 - (p - 0.7) * (p - 0.7)
+        };
+        let phi = bracketed_amplitude(fold, 0.4).unwrap();
+        assert!((phi - (0.7 - 1e-6)).abs() < 1e-13, "{phi}");
+        assert!(calls.get() <= 14, "{} evaluations", calls.get());
         // A maximum short of the need, and nothing after it up to π: no
         // trim.
         let short = |p: f64| -0.01 - (p - 0.7) * (p - 0.7);
