@@ -271,6 +271,27 @@ pub fn secant_step((x0, f0): (f64, f64), (x1, f1): (f64, f64)) -> f64 {
     }
 }
 
+/// The step from x2 to the root nearest x2 of the parabola through the
+/// points (x0, f0), (x1, f1), (x2, f2) (distinct x), as in Muller's (1956)
+/// method: in the cancellation-free form −2f2/(b ± √(b² − 4c·f2)), the
+/// sign that of b. None where the parabola has no real root (it turns over
+/// short of zero).
+pub fn quadratic_step(
+    (x0, f0): (f64, f64),
+    (x1, f1): (f64, f64),
+    (x2, f2): (f64, f64),
+) -> Option<f64> {
+    let (d1, d2) = ((f1 - f0) / (x1 - x0), (f2 - f1) / (x2 - x1));
+    let c = (d2 - d1) / (x2 - x0);
+    let b = d2 + c * (x2 - x1);
+    let disc = b * b - 4.0 * c * f2;
+    if disc.is_nan() || disc < 0.0 {
+        return None;
+    }
+    let den = b + disc.sqrt().copysign(b);
+    (den != 0.0).then(|| -2.0 * f2 / den)
+}
+
 /// The coefficients [c0, c1, c2, c3] of the cubic c0 + c1·x + c2·x² + c3·x³
 /// through the four points (x_i, y_i) (distinct x_i): Newton's divided
 /// differences, then the Newton form multiplied out (the tests' check
@@ -480,6 +501,24 @@ mod tests {
         let full = minimise_with_value(f, 0.0, 3.0, 1e-10);
         assert!(n < calls.get(), "{n} against {}", calls.get());
         assert_eq!(minimise_until(f, 0.0, 3.0, 1e-10, f64::NEG_INFINITY), full);
+    }
+
+    #[test]
+    fn a_quadratic_step_is_exact_on_a_parabola() {
+        // 1e-8 − (x − 0.7)²: its roots 0.7 ∓ 1e-4 nearly merge. From three
+        // points below the smaller one the step lands on it (to rounding:
+        // 1e-14 of the points' spacing), where the secant from the last
+        // two goes a sixth of the way (to 0.6917).
+        let f = |x: f64| 1e-8 - (x - 0.7) * (x - 0.7);
+        let p = |x: f64| (x, f(x));
+        let (x2, root) = (0.69, 0.7 - 1e-4);
+        let step = quadratic_step(p(0.6), p(0.65), p(x2)).unwrap();
+        assert!((x2 + step - root).abs() < 1e-14, "{}", x2 + step);
+        let secant = x2 + secant_step(p(0.65), p(x2));
+        assert!((root - secant) > 0.8 * (root - x2), "{secant}");
+        // Where the parabola turns over short of zero, no step.
+        let short = |x: f64| (x, -1e-8 - (x - 0.7) * (x - 0.7));
+        assert_eq!(quadratic_step(short(0.6), short(0.65), short(0.69)), None);
     }
 
     #[test]
