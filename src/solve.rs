@@ -45,6 +45,16 @@ pub fn root_from(
             break;
         }
         let mut c = (a * fb - b * fa) / (fb - fa);
+        // A point within half the tolerance of an end (or on it) moves to
+        // that distance, as in Brent's (1973) zeroin: where that end is the
+        // root to rounding, the points would otherwise land on it and
+        // bisect the other side down to the tolerance.
+        let nudge = 0.5 * tol * a.abs().max(b.abs()).max(1e-300);
+        if (c - a).abs() < nudge {
+            c = a + nudge.copysign(b - a);
+        } else if (c - b).abs() < nudge {
+            c = b + nudge.copysign(a - b);
+        }
         if !(c > a.min(b) && c < a.max(b)) {
             c = 0.5 * (a + b);
         }
@@ -359,8 +369,10 @@ fn linear_solve<const N: usize>(mut j: Jacobian<N>, mut b: [f64; N]) -> Option<[
 /// change of f is mostly rounding, and would spoil the Jacobian that the
 /// caller may start its next solve from). Returns the root (the last point
 /// f was evaluated at) and the last Jacobian; None where f fails (None, or
-/// a value not finite), the Jacobian is singular, or `steps` steps do not
-/// converge.
+/// a value not finite), the Jacobian is singular, `steps` steps do not
+/// converge, or STALL steps in a row do not lower the least residual
+/// (its 2-norm) reached so far: where there is no root nearby (past a fold
+/// of the equations), the steps wander without end.
 pub fn broyden<const N: usize>(
     mut f: impl FnMut([f64; N]) -> Option<[f64; N]>,
     x0: [f64; N],
@@ -387,6 +399,8 @@ pub fn broyden<const N: usize>(
             j
         }
     };
+    let norm = |f: &[f64; N]| f.iter().map(|v| v * v).sum::<f64>();
+    let (mut least, mut stalled) = (norm(&fx), 0);
     for _ in 0..=steps {
         let d = linear_solve(j, fx.map(|v| -v))?;
         let t = tol(x);
@@ -406,9 +420,21 @@ pub fn broyden<const N: usize>(
             }
         }
         (x, fx) = (next, fn_);
+        if norm(&fx) < least {
+            (least, stalled) = (norm(&fx), 0);
+        } else {
+            stalled += 1;
+            if stalled >= STALL {
+                return None;
+            }
+        }
     }
     None
 }
+
+/// Steps of [`broyden`] in a row that may fail to lower its least residual
+/// before it gives up.
+const STALL: usize = 6;
 
 #[cfg(test)]
 mod tests {
@@ -522,6 +548,26 @@ mod tests {
     }
 
     #[test]
+    fn a_bracket_whose_end_is_the_root_closes_at_once() {
+        // One end 1e-16 from the root 0.65 of 0.0025 − (x − 0.7)² (to
+        // rounding, as a trim next to a fold can give), the other 6.5e-10
+        // away: the first point lands on
+        // that end and moves half the tolerance off it, past the root, so
+        // that the bracket closes. Bisecting the other side down to the
+        // tolerance took 14 evaluations.
+        let calls = std::cell::Cell::new(0);
+        let g = |x: f64| 0.0025 - (x - 0.7) * (x - 0.7);
+        let f = |x: f64| {
+            calls.set(calls.get() + 1);
+            g(x)
+        };
+        let (a, b) = (0.65 - 1e-16, 0.65 + 6.5e-10);
+        let r = root_from(f, (a, g(a)), (b, g(b)), 1e-13).unwrap();
+        assert!((r - 0.65).abs() < 1e-13, "{r}");
+        assert!(calls.get() <= 2, "{} evaluations", calls.get());
+    }
+
+    #[test]
     fn a_minimum_on_a_grid_is_not_evaluated_twice() {
         // `minimise_on_values` keeps the value at the minimiser it returns
         // (a point Brent's method evaluated): as many calls as `minimise`
@@ -602,6 +648,17 @@ mod tests {
         for (x, y) in r.iter().zip([1.0, 2.0, 3.0]) {
             assert!((x - y).abs() < 1e-12, "{r:?}");
         }
+        // No root: x² + y² = −0.01 (a fold passed, as where the thrust
+        // needed is more than the wing gives). The steps wander; the solve
+        // gives up once STALL of them have not lowered the residual, long
+        // before its 200 steps.
+        let calls = std::cell::Cell::new(0);
+        let none = |p: [f64; 2]| {
+            calls.set(calls.get() + 1);
+            Some([p[0] * p[0] + p[1] * p[1] + 0.01, p[0] - p[1]])
+        };
+        assert!(broyden(none, [0.3, 0.2], None, [1e-7; 2], |_| [1e-14; 2], 200).is_none());
+        assert!(calls.get() < 50, "{} evaluations", calls.get());
     }
 
     #[test]

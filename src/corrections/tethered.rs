@@ -346,9 +346,12 @@ mod tests {
         let line = cubic_roots_in_range([0.3, 2.0, 0.0, 0.0], 0.0);
         assert!((line[0].unwrap() + 0.15).abs() < 1e-15 && line[1].is_none());
         // A root at a stationary point (a²·(a − 1.4): the double root 0,
-        // exact, ends two pieces) is given once.
+        // exact, ends two pieces) is given once; the simple root 1.4 to
+        // the search's 1e-15.
         let found = cubic_roots_in_range([0.0, 0.0, -1.4, 1.0], 0.0);
-        assert_eq!(found, [Some(0.0), Some(1.4), None]);
+        assert_eq!(found[0], Some(0.0), "{found:?}");
+        assert!((found[1].unwrap() - 1.4).abs() < 1e-15, "{found:?}");
+        assert_eq!(found[2], None);
     }
     use crate::wingbeat::Wingbeat;
 
