@@ -14,7 +14,7 @@ use crate::corrections;
 use crate::solve;
 use crate::wingbeat;
 pub(super) use bracket::checked_root_angle;
-use bracket::{bracketed_amplitude, BRACKET_GROWTH};
+use bracket::{bracketed_amplitude, search_step, snapped, BRACKET_GROWTH};
 
 impl Flight {
     /// Trim by cycle analyses: free flight, or a model whose means are not
@@ -110,14 +110,17 @@ impl Flight {
         };
         // The brackets' thrust excess at Φ, from the corrected means alone
         // (the trim's whole cycle is analysed once, at the root): NaN where
-        // no root angle gives the lift.
+        // no root angle gives the lift, zero at rounding (`snapped`: next
+        // to a fold the bracket's root search otherwise goes on in the
+        // noise; 3 % of the rock pigeon's free work at κ = 0.8, measured.
+        // The tethered trim's bracket gained nothing from it).
         let excess = |phi: f64| {
             let (a, m) = self.free_means_at(omega, start.get(), lift, phi, s, system);
             next_start(a);
             if a.is_nan() {
                 f64::NAN
             } else {
-                m.thrust - thrust
+                snapped(m.thrust - thrust, (lift, thrust))
             }
         };
         // The fit through Φ = 0 and ±1 rad is only approximate for the
@@ -128,13 +131,16 @@ impl Flight {
         // as the body's response can make, is bracketed by the first step).
         let Ok(phi) = fitted else {
             let from = quasi_steady.map_or(FIT_FAILED_START, |p| p.max(FIT_FAILED_START));
-            let phi = bracketed_amplitude(excess, from)?;
+            let phi = bracketed_amplitude(excess, from, None)?;
             let (a, c) = at(phi);
             return Ok((a, phi, c));
         };
         // Lift and thrust together from (α0, the fit's Φ); the secant on Φ
-        // below, with a root-angle solve at each Φ, where that fails.
-        let t = self.trim_free_joint(omega, (lift, thrust), [alpha0, phi], s, system, None);
+        // below, with a root-angle solve at each Φ, where that fails (or
+        // where the fit's Φ is not near, below).
+        let t = near(phi)
+            .then(|| self.trim_free_joint(omega, (lift, thrust), [alpha0, phi], s, system, None))
+            .flatten();
         if let Some((a, phi, c, jac)) = t.filter(|t| near(t.1)) {
             if let Some(w) = warm {
                 let mut track = Track::default();
@@ -144,18 +150,36 @@ impl Flight {
             return Ok((a, phi, c));
         }
         // Secant on Φ from the quadratic fit's root (the thrust residual is
-        // smooth and monotonic there); converged when the step is below
-        // 1e-12·Φ, on a root where the thrust rises with Φ. Where it does
-        // not converge (or leaves [0, π], or meets a secant along which the
-        // thrust falls), a bracket and the Illinois method, as in the tethered
-        // corrected trim: a trim that was not solved is never returned.
-        let (mut p0, mut p1) = (phi, phi * (1.0 + 1e-3) + 1e-9);
+        // smooth and monotonic there), Muller's steps from the third point
+        // (`search_step`); converged when the step is below 1e-12·Φ or the
+        // excess is at rounding, on a root where the thrust rises with Φ.
+        // Where it does not converge (or leaves [0, π], or meets a secant
+        // along which the thrust falls), a bracket and the Illinois method,
+        // as in the tethered corrected trim: a trim that was not solved is
+        // never returned. A root beyond the bracket's first step is the
+        // bracket's hint. Where the fit's root is beyond that step itself,
+        // it lies past a largest thrust (near a fold, where the fit's three
+        // cycles do not follow the thrust): the joint solve from it fails
+        // (304 of 329 for the rock pigeon at κ = 0.8, measured), and is not
+        // tried, and the secant, which falls at its first step from there,
+        // starts from the quasi-steady amplitude instead, below the root.
+        let s0 = if near(phi) {
+            phi
+        } else {
+            quasi_steady.unwrap_or(phi)
+        };
+        let (mut p0, mut p1) = (s0, s0 * (1.0 + 1e-3) + 1e-9);
         let (_, c) = at(p0);
-        let mut f0 = c.mean.thrust - thrust;
+        let mut f0 = snapped(c.mean.thrust - thrust, (lift, thrust));
+        let mut before = None;
+        let mut hint = None;
         for _ in 0..ITERATIONS {
             let (a, c) = at(p1);
-            let f1 = c.mean.thrust - thrust;
-            let step = solve::secant_step((p0, f0), (p1, f1));
+            let f1 = snapped(c.mean.thrust - thrust, (lift, thrust));
+            let Some(step) = search_step(before, (p0, f0), (p1, f1)) else {
+                break;
+            };
+            before = Some((p0, f0));
             // A secant along which the thrust does not rise is past a
             // largest thrust: the bracket decides.
             let rises = (f1 - f0) / (p1 - p0) > 0.0;
@@ -171,13 +195,14 @@ impl Flight {
                 if near(p0) {
                     return Ok((a, p0, c));
                 }
+                hint = Some(p0);
                 break;
             }
         }
         // The bracket grows from below the smallest root: the quasi-steady
         // amplitude (the corrections raise Φ) where it is below the fit's.
         let from = quasi_steady.map_or(phi, |p| p.min(phi));
-        let phi = bracketed_amplitude(excess, from)?;
+        let phi = bracketed_amplitude(excess, from, hint)?;
         let (a, c) = at(phi);
         Ok((a, phi, c))
     }

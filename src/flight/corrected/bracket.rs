@@ -30,10 +30,14 @@ const HUMP_MARGIN: f64 = 1e-3;
 /// trims): the maximum is searched for (Brent's method, to 1e-3 in Φ where
 /// the excess is stationary, and to 1e-6 where that leaves the maximum
 /// within 1e-3 of the need below zero) until a point where the thrust
-/// suffices, and the root is bracketed below that point.
+/// suffices, and the root is bracketed below that point. A root found by
+/// a faster solve (`hint`), where it lies inside the growth's bracket,
+/// narrows that bracket first, by two evaluations HINT_WIDTH either side
+/// of it (which bracket the root where the hint is that root).
 pub(super) fn bracketed_amplitude(
     mut excess: impl FnMut(f64) -> f64,
     start: f64,
+    hint: Option<f64>,
 ) -> Result<f64, NoTrim> {
     let f0 = excess(0.0);
     if f0 >= 0.0 {
@@ -54,6 +58,14 @@ pub(super) fn bracketed_amplitude(
         }
         let hump = lo.0 > 0.0 && lo.1 > before.1 && lo.1 > f;
         if hump {
+            // A hint on the hump that brackets a root rising with Φ: the
+            // smallest root, where the hump has one top.
+            if let Some(h) = hint.filter(|&h| h > before.0 && h < hi) {
+                let [a, b] = around(&mut excess, h);
+                if a.1 < 0.0 && b.1 >= 0.0 {
+                    return solve::root_from(&mut excess, a, b, 1e-13).ok_or(NoTrim::Lift);
+                }
+            }
             // The largest excess on the hump: first to HUMP_COARSE in Φ,
             // which fixes it to about ½f''·(10⁻³Φ)², some 10⁻⁶ of the
             // need; to 10⁻⁶ only where that is within HUMP_MARGIN of the
@@ -98,9 +110,77 @@ pub(super) fn bracketed_amplitude(
         (before, lo) = (lo, (hi, f));
         hi = (BRACKET_GROWTH * hi).min(wingbeat::FLAP_AMPLITUDE_MAX);
     };
+    let (mut lo, mut hi) = (lo, (hi, f_hi));
+    if let Some(h) = hint.filter(|&h| h > lo.0 && h < hi.0) {
+        // The bracket narrowed to the points either side of the hint that
+        // lie inside it (a NaN among them fails the search below).
+        for p in around(&mut excess, h) {
+            if p.0 > lo.0 && p.0 < hi.0 {
+                if p.1 < 0.0 {
+                    lo = p;
+                } else {
+                    hi = p;
+                }
+            }
+        }
+    }
     // The root search fails only on a NaN inside the bracket (as above).
-    solve::root_from(excess, lo, (hi, f_hi), 1e-13).ok_or(NoTrim::Lift)
+    solve::root_from(excess, lo, hi, 1e-13).ok_or(NoTrim::Lift)
 }
+
+/// A step that shrinks the thrust excess by less than this factor is slow
+/// [-]: the secant's about ½ next to a fold, where a step that converges
+/// shrinks it a hundredfold or more.
+const SLOW: f64 = 0.1;
+
+/// The next step of the corrected trims' secant searches on the thrust
+/// excess f(x), at (x1, f1) from (x0, f0) (`p0`, `p1`), with the point
+/// before them, `before`: from the third point on, to the root of the
+/// parabola through the three (Muller's step), which converges where the
+/// root lies next to a largest thrust (a fold, where the secant's steps
+/// only shrink the excess by about half). None where that parabola has no
+/// root and the last step gained little (SLOW): the thrust turns over
+/// short of the need, and the bracket decides.
+pub(super) fn search_step(
+    before: Option<(f64, f64)>,
+    p0: (f64, f64),
+    p1: (f64, f64),
+) -> Option<f64> {
+    match before.map(|p| solve::quadratic_step(p, p0, p1)) {
+        Some(Some(step)) => Some(step),
+        Some(None) if p1.1.abs() > SLOW * p0.1.abs() => None,
+        _ => Some(solve::secant_step(p0, p1)),
+    }
+}
+
+/// A thrust excess below this, relative to the lift and thrust needed, is
+/// at rounding [-]: the means sum terms of that size, and about 2e-17 of
+/// 0.5 is left at the rock pigeon. Next to a fold the excess is so flat in
+/// Φ that rounding moves a root by more than the searches' 1e-13·Φ, and
+/// they would go on in the noise.
+const ROUNDING: f64 = 1e-15;
+
+/// The thrust excess `e` [ρSv²], zero where it is at rounding (below
+/// ROUNDING of the lift and thrust needed, [ρSv²]): a root to rounding,
+/// which ends the trims' searches there, and still far inside
+/// `trim::THRUST_TOL` (1e-8).
+pub(super) fn snapped(e: f64, (lift, thrust): (f64, f64)) -> f64 {
+    if e.abs() <= ROUNDING * (lift.abs() + thrust.abs()) {
+        0.0
+    } else {
+        e
+    }
+}
+
+/// The points (Φ, excess) HINT_WIDTH either side of a hint Φ = `h`.
+fn around(excess: &mut impl FnMut(f64) -> f64, h: f64) -> [(f64, f64); 2] {
+    [1.0 - HINT_WIDTH, 1.0 + HINT_WIDTH].map(|s| (h * s, excess(h * s)))
+}
+
+/// The half-width of the bracket tried around a hint, relative to it [-]:
+/// ten times the free secant's last step (1e-12·Φ), so that the root it
+/// converged on lies inside.
+const HINT_WIDTH: f64 = 1e-9;
 
 /// The corrected trim's root angle, if one was found (NaN: none gives the
 /// lift) within ±π/2 (the accepted range of a root twist,
@@ -125,14 +205,14 @@ mod tests {
         // one step to the next: the maximum at 0.7 brackets the smallest
         // root, 0.65 (exact).
         let window = |p: f64| 0.0025 - (p - 0.7) * (p - 0.7);
-        let phi = bracketed_amplitude(window, 0.4).unwrap();
+        let phi = bracketed_amplitude(window, 0.4, None).unwrap();
         assert!((phi - 0.65).abs() < 1e-12, "{phi}");
         // A flat-topped window 2e-4 wide at 0.7 (a quartic, on which the
         // minimiser's parabolas converge only linearly), narrower than the
         // first search's tolerance there (7e-4): found by the finer
         // search, its smaller end 0.7 − 1e-4 (to the root's tolerance).
         let narrow = |p: f64| 1e-16 - (p - 0.7).powi(4);
-        let phi = bracketed_amplitude(narrow, 0.4).unwrap();
+        let phi = bracketed_amplitude(narrow, 0.4, None).unwrap();
         assert!((phi - (0.7 - 1e-4)).abs() < 1e-10, "{phi}");
         // A window 2e-6 wide, its top 1e-12 above the need (next to a
         // fold, where the two roots nearly merge): its smaller end, 0.7 −
@@ -145,14 +225,43 @@ mod tests {
             calls.set(calls.get() + 1);
             1e-12 - (p - 0.7) * (p - 0.7)
         };
-        let phi = bracketed_amplitude(fold, 0.4).unwrap();
+        let phi = bracketed_amplitude(fold, 0.4, None).unwrap();
         assert!((phi - (0.7 - 1e-6)).abs() < 1e-13, "{phi}");
         assert!(calls.get() <= 14, "{} evaluations", calls.get());
+        // A hint (a faster solve's root, here to 1e-12) saves steps and
+        // gives the same root, on a hump and off one; a wrong hint costs
+        // its two evaluations only.
+        let counted = |f: fn(f64) -> f64, hint: Option<f64>| {
+            let calls = std::cell::Cell::new(0);
+            let phi = bracketed_amplitude(
+                |p| {
+                    calls.set(calls.get() + 1);
+                    f(p)
+                },
+                0.4,
+                hint,
+            );
+            (phi.unwrap(), calls.get())
+        };
+        let rising: fn(f64) -> f64 = |p| p * p - 0.49;
+        let hump: fn(f64) -> f64 = |p| 0.0025 - (p - 0.7) * (p - 0.7);
+        for (f, root) in [(rising, 0.7), (hump, 0.65)] {
+            let (plain, n) = counted(f, None);
+            let (hinted, m) = counted(f, Some(root * (1.0 + 1e-12)));
+            let (wrong, k) = counted(f, Some(root * 1.05));
+            for phi in [plain, hinted, wrong] {
+                assert!((phi - root).abs() < 1e-13, "{phi} for {root}");
+            }
+            assert!(
+                m + 2 < n && k <= n + 2,
+                "{n} evaluations, {m} hinted, {k} wrong"
+            );
+        }
         // A maximum short of the need, and nothing after it up to π: no
         // trim.
         let short = |p: f64| -0.01 - (p - 0.7) * (p - 0.7);
         assert!(matches!(
-            bracketed_amplitude(short, 0.4),
+            bracketed_amplitude(short, 0.4, None),
             Err(NoTrim::Amplitude(_))
         ));
     }

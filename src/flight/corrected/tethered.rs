@@ -1,12 +1,11 @@
 //! The corrected model's tethered trim by its closed-form means
 //! (`corrections::tethered`).
 
-use super::bracket::{bracketed_amplitude, checked_root_angle};
+use super::bracket::{bracketed_amplitude, checked_root_angle, search_step, snapped};
 use super::{TrimStart, WARM_STEP};
 use crate::corrections;
 use crate::flight::trim::NoTrim;
 use crate::flight::Flight;
-use crate::solve;
 use crate::wingbeat;
 
 impl Flight {
@@ -49,35 +48,23 @@ impl Flight {
         };
         // The secant on Φ² (the thrust excess is linear in Φ² but for the
         // corrections' terms of higher order, so a few steps) from (x0, f0)
-        // and x1; None if it leaves [0, π²], stalls, or meets a secant
+        // and x1, Muller's steps from the third point (`search_step`); None
+        // if it leaves [0, π²], stalls, or meets a secant
         // along which the thrust does not rise (past a largest thrust, where
         // the bracket decides). Converged at a step in Φ² below 2e-13·Φ²
-        // (in Φ below 1e-13·Φ) or an excess at rounding (ROUNDING). With
+        // (in Φ below 1e-13·Φ) or an excess at rounding (`snapped`). With
         // the root, the slope of the last secant.
-        let converged = |step: f64, x1: f64, f1: f64| {
-            step.abs() <= 2e-13 * x1.max(1e-6) || f1.abs() <= ROUNDING * (lift.abs() + thrust.abs())
-        };
         let secant = |(mut x0, mut f0): (f64, f64), mut x1: f64| {
             let mut before = None;
             for _ in 0..SECANT_STEPS {
                 let phi = x1.sqrt();
                 let (a, m, f1) = at(phi);
-                // From the third point on, the root of the parabola
-                // through the last three (Muller's step), which converges
-                // where the root lies next to a largest thrust (a fold,
-                // where the secant's steps only shrink by about half);
-                // where that parabola has no root and the last step
-                // gained little, the thrust turns over short of the need.
-                let step = match before.map(|p| solve::quadratic_step(p, (x0, f0), (x1, f1))) {
-                    Some(Some(step)) => step,
-                    Some(None) if f1.abs() > SLOW * f0.abs() => return None,
-                    _ => solve::secant_step((x0, f0), (x1, f1)),
-                };
+                let step = search_step(before, (x0, f0), (x1, f1))?;
                 let slope = (f1 - f0) / (x1 - x0);
                 if !(step.is_finite() && slope > 0.0) {
                     return None;
                 }
-                if converged(step, x1, f1) {
+                if step.abs() <= 2e-13 * x1.max(1e-6) || snapped(f1, (lift, thrust)) == 0.0 {
                     return Some((a, phi, m, slope));
                 }
                 before = Some((x0, f0));
@@ -135,7 +122,7 @@ impl Flight {
             *w = None;
         }
         guess.set(alpha0);
-        let phi = bracketed_amplitude(|phi| at(phi).2, p0)?;
+        let phi = bracketed_amplitude(|phi| at(phi).2, p0, None)?;
         let (a, m, _) = at(phi);
         checked_root_angle(a)?;
         Ok((a, phi, m))
@@ -145,16 +132,3 @@ impl Flight {
 /// Secant steps of the corrected tethered trim before it falls back to a
 /// bracket.
 const SECANT_STEPS: usize = 12;
-
-/// A step that shrinks the thrust excess by less than this factor is slow
-/// [-]: the secant's about ½ next to a fold, where a step that converges
-/// shrinks it a hundredfold or more.
-const SLOW: f64 = 0.1;
-
-/// A thrust excess below this, relative to the lift and thrust needed, is
-/// at rounding [-]: the means sum terms of that size, and about 2e-17 of
-/// 0.5 is left at the rock pigeon. Next to a fold the excess is so flat in
-/// Φ that rounding moves the secant's steps by more than 1e-13·Φ; this
-/// ends them where the thrust balance holds to rounding, far inside
-/// `trim::THRUST_TOL` (1e-8).
-const ROUNDING: f64 = 1e-15;
