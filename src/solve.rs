@@ -20,11 +20,21 @@ pub fn root(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, tol: f64) -> Option<f
 
 /// [`root`] with f(a) = `fa` and f(b) = `fb` already known (the same
 /// steps, without evaluating the ends again).
-pub fn root_from(
+pub fn root_from(f: impl FnMut(f64) -> f64, a: (f64, f64), b: (f64, f64), tol: f64) -> Option<f64> {
+    root_across_jumps(f, a, b, tol, |_| false)
+}
+
+/// [`root_from`] where `f` stands for values it does not have by a marker
+/// (`marked`: no trim there, beyond a jump of f): while an end of the
+/// bracket is marked, its value says only which side the root is on, and
+/// the bracket is bisected (regula falsi from the other end would creep
+/// towards the jump, its points landing on that end's side each time).
+pub fn root_across_jumps(
     mut f: impl FnMut(f64) -> f64,
     (mut a, mut fa): (f64, f64),
     (mut b, mut fb): (f64, f64),
     tol: f64,
+    marked: impl Fn(f64) -> bool,
 ) -> Option<f64> {
     if !(fa.is_finite() && fb.is_finite()) {
         return None;
@@ -38,6 +48,7 @@ pub fn root_from(
     if fa.signum() == fb.signum() {
         return None;
     }
+    let (mut marked_a, mut marked_b) = (marked(fa), marked(fb));
     let mut side = 0i8;
     for _ in 0..200 {
         let width = (b - a).abs();
@@ -55,7 +66,7 @@ pub fn root_from(
         } else if (c - b).abs() < nudge {
             c = b + nudge.copysign(a - b);
         }
-        if !(c > a.min(b) && c < a.max(b)) {
+        if !(c > a.min(b) && c < a.max(b)) || marked_a || marked_b {
             c = 0.5 * (a + b);
         }
         let fc = f(c);
@@ -66,14 +77,14 @@ pub fn root_from(
             return Some(c);
         }
         if fc.signum() == fb.signum() {
-            b = c;
+            (b, marked_b) = (c, marked(fc));
             fb = fc;
             if side == -1 {
                 fa *= 0.5;
             }
             side = -1;
         } else {
-            a = c;
+            (a, marked_a) = (c, marked(fc));
             fa = fc;
             if side == 1 {
                 fb *= 0.5;
@@ -565,6 +576,29 @@ mod tests {
         let r = root_from(f, (a, g(a)), (b, g(b)), 1e-13).unwrap();
         assert!((r - 0.65).abs() < 1e-13, "{r}");
         assert!(calls.get() <= 2, "{} evaluations", calls.get());
+    }
+
+    #[test]
+    fn a_jump_to_a_marker_is_bisected() {
+        // f = −0.003 − 0.001·x below 0.3 and a marker (1, no value) from
+        // there: the root is the jump. Regula falsi creeps towards it from
+        // below (as a climb's search did to where the trims end next to a
+        // fold, the stall excess about −0.003 there); bisection halves the
+        // bracket at each step: 39 evaluations from 1 to 3e-12, where
+        // regula falsi took 123.
+        let f = |x: f64| if x < 0.3 { -0.003 - 0.001 * x } else { 1.0 };
+        let count = |marked: fn(f64) -> bool| {
+            let calls = std::cell::Cell::new(0);
+            let g = |x: f64| {
+                calls.set(calls.get() + 1);
+                f(x)
+            };
+            let r = root_across_jumps(g, (0.0, -0.003), (1.0, 1.0), 1e-11, marked).unwrap();
+            assert!((r - 0.3).abs() < 1e-11, "{r}");
+            calls.get()
+        };
+        let (bisected, crept) = (count(|e| e == 1.0), count(|_| false));
+        assert!(bisected <= 40 && crept > 2 * bisected, "{bisected} against {crept}");
     }
 
     #[test]

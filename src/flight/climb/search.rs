@@ -26,21 +26,23 @@ impl Flight {
         let g0 = self.glide_angle(v).unwrap_or(-GAMMA_MAX);
         let lo = g0 + 1e-12 * (1.0 + g0.abs());
         let excess = |g: f64| self.excess(v, g0, g, at);
-        if excess(lo) > 0.0 {
+        let f_lo = excess(lo);
+        if f_lo > 0.0 {
             return None;
         }
         // The largest angle searched binds where a trim there is within
         // the limits. Where the sweep alone gives more thrust than even
         // that climb needs there is no trim at any angle up to it, and
         // the power of such flight is not known: no climb.
-        match self.excesses(v, GAMMA_MAX, at) {
+        let f_hi = match self.excesses(v, GAMMA_MAX, at) {
             Err(NoTrim::SweepThrust) => return None,
-            e if excess_of(e, g0, GAMMA_MAX) <= 0.0 => {
-                return Some(self.limited_climb(v, GAMMA_MAX, Limit::Angle))
-            }
-            _ => {}
+            e => excess_of(e, g0, GAMMA_MAX),
+        };
+        if f_hi <= 0.0 {
+            return Some(self.limited_climb(v, GAMMA_MAX, Limit::Angle));
         }
-        let g = solve::root(excess, lo, GAMMA_MAX, ANGLE_TOL)?;
+        let ends = ((lo, f_lo), (GAMMA_MAX, f_hi));
+        let g = solve::root_across_jumps(excess, ends.0, ends.1, ANGLE_TOL, is_no_trim)?;
         self.classify_root(v, g, at)
     }
 
@@ -155,7 +157,7 @@ pub(super) fn root_near(
             } else {
                 ((other, f_other), (g, fg))
             };
-            return solve::root_from(excess, a, b, ANGLE_TOL);
+            return solve::root_across_jumps(excess, a, b, ANGLE_TOL, is_no_trim);
         }
         if other == GAMMA_MAX || other == lo {
             return None;
@@ -175,10 +177,21 @@ pub(super) fn root_near(
 pub(super) fn excess_of(excesses: Result<(f64, f64), NoTrim>, g0: f64, g: f64) -> f64 {
     match excesses {
         Ok((p, s)) => p.max(s),
-        Err(NoTrim::SteeperThanGlide | NoTrim::SweepThrust) => -1.0,
-        Err(_) if g < g0 => -1.0,
-        Err(_) => 1.0,
+        Err(NoTrim::SteeperThanGlide | NoTrim::SweepThrust) => NO_TRIM_BELOW,
+        Err(_) if g < g0 => NO_TRIM_BELOW,
+        Err(_) => NO_TRIM_ABOVE,
     }
+}
+
+/// The excess [`excess_of`] gives where there is no trim, feasible (no
+/// flapping needed, below the glide) and infeasible [-]: markers, not
+/// excesses (the root searches bisect next to them, `is_no_trim`).
+const NO_TRIM_BELOW: f64 = -1.0;
+const NO_TRIM_ABOVE: f64 = 1.0;
+
+/// Whether an excess is [`excess_of`]'s marker of no trim.
+fn is_no_trim(e: f64) -> bool {
+    e == NO_TRIM_BELOW || e == NO_TRIM_ABOVE
 }
 
 #[cfg(test)]
