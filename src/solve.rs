@@ -150,24 +150,32 @@ pub fn minimise(f: impl FnMut(f64) -> f64, a: f64, b: f64, tol: f64) -> f64 {
 /// evaluated (the last of equal values: it moves to a point no worse),
 /// without evaluating it again.
 pub fn minimise_with_value(f: impl FnMut(f64) -> f64, a: f64, b: f64, tol: f64) -> (f64, f64) {
-    minimise_until(f, a, b, tol, f64::NEG_INFINITY)
+    minimise_until(f, a, b, tol, f64::NEG_INFINITY, None)
 }
 
 /// [`minimise_with_value`] that stops at the first point where f is at or
 /// below `enough` (that point and its value): for a caller that needs only
-/// a point below a level, not the minimiser.
+/// a point below a level, not the minimiser. The search starts from the
+/// point `start` inside the bracket with its value, where the caller has
+/// one (a good guess saves steps), or from the golden section.
 pub fn minimise_until(
     mut f: impl FnMut(f64) -> f64,
     a: f64,
     b: f64,
     tol: f64,
     enough: f64,
+    start: Option<(f64, f64)>,
 ) -> (f64, f64) {
     const GOLDEN: f64 = 0.381_966_011_250_105_1; // (3 − √5)/2
     let (mut a, mut b) = (a.min(b), a.max(b));
-    let mut x = a + GOLDEN * (b - a);
+    let (mut x, mut fx) = match start.filter(|s| s.0 > a && s.0 < b) {
+        Some(s) => s,
+        None => {
+            let x = a + GOLDEN * (b - a);
+            (x, f(x))
+        }
+    };
     let (mut w, mut v) = (x, x);
-    let mut fx = f(x);
     if fx <= enough {
         return (x, fx);
     }
@@ -531,13 +539,40 @@ mod tests {
             calls.set(calls.get() + 1);
             (x - 1.0).powi(2) - 0.01
         };
-        let (x, fx) = minimise_until(f, 0.0, 3.0, 1e-10, 0.0);
+        let (x, fx) = minimise_until(f, 0.0, 3.0, 1e-10, 0.0, None);
         let n = calls.replace(0);
         assert!(fx <= 0.0 && fx == f(x), "{x} {fx}");
         calls.set(0);
         let full = minimise_with_value(f, 0.0, 3.0, 1e-10);
         assert!(n < calls.get(), "{n} against {}", calls.get());
-        assert_eq!(minimise_until(f, 0.0, 3.0, 1e-10, f64::NEG_INFINITY), full);
+        assert_eq!(
+            minimise_until(f, 0.0, 3.0, 1e-10, f64::NEG_INFINITY, None),
+            full
+        );
+        // From a start (with its value, not evaluated again), the same
+        // minimum to the tolerance, in no more evaluations: on a hump of the corrected thrust
+        // searched to 1e-3 from the bracket's growth, [0.4, 1.05] with its
+        // largest excess at 0.6 (as `corrected::bracketed_amplitude`).
+        for start in [0.6, 0.69, 0.9] {
+            let hump = |x: f64| (x - 0.7).powi(2) + 0.1 * (x - 0.7).powi(3);
+            calls.set(0);
+            let g = |x: f64| {
+                calls.set(calls.get() + 1);
+                hump(x)
+            };
+            let (x, _) = minimise_until(g, 0.4, 1.05, 1e-3, f64::NEG_INFINITY, None);
+            let n_golden = calls.replace(0);
+            let s = Some((start, hump(start)));
+            let (y, _) = minimise_until(g, 0.4, 1.05, 1e-3, f64::NEG_INFINITY, s);
+            for m in [x, y] {
+                assert!((m - 0.7).abs() < 2e-3 * 0.7, "{m} from {start}");
+            }
+            assert!(
+                calls.get() <= n_golden,
+                "{} against {n_golden}",
+                calls.get()
+            );
+        }
     }
 
     #[test]
@@ -598,7 +633,10 @@ mod tests {
             calls.get()
         };
         let (bisected, crept) = (count(|e| e == 1.0), count(|_| false));
-        assert!(bisected <= 40 && crept > 2 * bisected, "{bisected} against {crept}");
+        assert!(
+            bisected <= 40 && crept > 2 * bisected,
+            "{bisected} against {crept}"
+        );
     }
 
     #[test]

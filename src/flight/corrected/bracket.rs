@@ -72,7 +72,7 @@ pub(super) fn bracketed_amplitude(
             // need of a positive excess. Brent's minimiser gives the
             // excess at the best point it evaluated (−∞ if none gives the
             // lift).
-            let mut top_of = |tol: f64| {
+            let mut top_of = |(a, b): (f64, f64), tol: f64, (x, e): (f64, f64)| {
                 let neg = |p: f64| {
                     let e = excess(p);
                     if e.is_nan() {
@@ -82,12 +82,18 @@ pub(super) fn bracketed_amplitude(
                     }
                 };
                 // Any point of positive excess brackets the root.
-                let (top, neg_best) = solve::minimise_until(neg, before.0, hi, tol, 0.0);
+                let (top, neg_best) = solve::minimise_until(neg, a, b, tol, 0.0, Some((x, -e)));
                 (top, -neg_best)
             };
-            let (mut top, mut best) = top_of(HUMP_COARSE);
+            // From the growth's largest excess; the finer search from the
+            // first one's top, within four times its tolerance (Brent's
+            // method ends with the minimiser inside a bracket of twice its
+            // tolerance about the point it gives).
+            let (mut top, mut best) = top_of((before.0, hi), HUMP_COARSE, lo);
             if best < 0.0 && best >= -HUMP_MARGIN * f0.abs() {
-                (top, best) = top_of(1e-6);
+                let w = 4.0 * HUMP_COARSE * top;
+                let near = ((top - w).max(before.0), (top + w).min(hi));
+                (top, best) = top_of(near, 1e-6, (top, best));
             }
             if best >= 0.0 {
                 let left = if top > lo.0 { lo } else { before };
