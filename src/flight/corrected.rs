@@ -112,8 +112,9 @@ impl Flight {
         // (the trim's whole cycle is analysed once, at the root): NaN where
         // no root angle gives the lift, zero at rounding (`snapped`: next
         // to a fold the bracket's root search otherwise goes on in the
-        // noise; 3 % of the rock pigeon's free work at κ = 0.8, measured.
-        // The tethered trim's bracket gained nothing from it).
+        // noise, 3 % of the rock pigeon's free work at κ = 0.8, measured;
+        // the tethered trim's bracket does not snap, as that cost its
+        // κ = 0.5 run 2 %).
         let excess = |phi: f64| {
             let (a, m) = self.free_means_at(omega, start.get(), lift, phi, s, system);
             next_start(a);

@@ -184,8 +184,10 @@ fn around(excess: &mut impl FnMut(f64) -> f64, h: f64) -> [(f64, f64); 2] {
 }
 
 /// The half-width of the bracket tried around a hint, relative to it [-]:
-/// ten times the free secant's last step (1e-12·Φ), so that the root it
-/// converged on lies inside.
+/// a thousand times the free secant's last step (1e-12·Φ). Next to a fold
+/// the secant also stops at an excess at rounding (`snapped`), which left
+/// its root 1.5e-11 from the bracket's at the rock pigeon (κ = 0.8); a
+/// hint outside costs its two evaluations only.
 const HINT_WIDTH: f64 = 1e-9;
 
 /// The corrected trim's root angle, if one was found (NaN: none gives the

@@ -49,11 +49,11 @@ impl Flight {
         // The secant on Φ² (the thrust excess is linear in Φ² but for the
         // corrections' terms of higher order, so a few steps) from (x0, f0)
         // and x1, Muller's steps from the third point (`search_step`); None
-        // if it leaves [0, π²], stalls, or meets a secant
-        // along which the thrust does not rise (past a largest thrust, where
-        // the bracket decides). Converged at a step in Φ² below 2e-13·Φ²
-        // (in Φ below 1e-13·Φ) or an excess at rounding (`snapped`). With
-        // the root, the slope of the last secant.
+        // if it leaves [0, π²], stalls, or meets a secant along which the
+        // thrust does not rise (past a largest thrust, where the bracket
+        // decides). Converged at a step in Φ² below 2e-13·Φ² (in Φ below
+        // 1e-13·Φ) or an excess at rounding (`snapped`). With the root,
+        // the slope of the last secant.
         let secant = |(mut x0, mut f0): (f64, f64), mut x1: f64| {
             let mut before = None;
             for _ in 0..SECANT_STEPS {
