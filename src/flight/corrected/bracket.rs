@@ -226,8 +226,8 @@ mod tests {
         // fold, where the two roots nearly merge): its smaller end, 0.7 −
         // 1e-6, to the root's tolerance, in at most 14 evaluations.
         // Regula falsi on the excess itself crept towards it from the top
-        // and took 35 (10 now: 4 growth steps, 4 for the top, 2 for the
-        // root, on which the linearised excess is exactly linear).
+        // and took 35 (9 now, with the growth's 4: the linearised excess
+        // is exactly linear on this parabola).
         let calls = std::cell::Cell::new(0);
         let fold = |p: f64| {
             calls.set(calls.get() + 1);
