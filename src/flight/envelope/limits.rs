@@ -92,9 +92,7 @@ impl Flight {
     pub(super) fn level_anchor(&self, v_best: f64, speeds: &[f64], margins: &[f64]) -> f64 {
         let i = speeds.partition_point(|&v| v < v_best);
         let flies = |k: usize| margins.get(k).is_some_and(|&m| m >= 0.0);
-        if (i > 0 && flies(i - 1) && flies(i))
-            || self.relative_margin(self.level_margins(v_best)).0 >= 0.0
-        {
+        if (i > 0 && flies(i - 1) && flies(i)) || self.level_margin(v_best, &mut None).0 >= 0.0 {
             return v_best;
         }
         match margins.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)) {
