@@ -14,7 +14,7 @@ use crate::corrections;
 use crate::solve;
 use crate::wingbeat;
 pub(super) use bracket::checked_root_angle;
-use bracket::{bracketed_amplitude, search_step, snapped, BRACKET_GROWTH};
+use bracket::{bracketed_amplitude, search_step, snapped, Hint, BRACKET_GROWTH};
 
 impl Flight {
     /// Trim by cycle analyses: free flight, or a model whose means are not
@@ -92,11 +92,10 @@ impl Flight {
         if let Some(w) = warm.as_deref_mut() {
             *w = None;
         }
-        let fitted = self.fitted_amplitude(omega, alpha0, thrust, setup);
         // A quadratic model has no set-up (`corrections::setup`), and the
         // fit is its exact amplitude.
         let Some(s) = setup else {
-            let phi = fitted?;
+            let phi = self.fitted_amplitude(omega, alpha0, thrust, None)?;
             return Ok((alpha0, phi, self.cycle_using(omega, alpha0, phi, None)));
         };
         // Each root-angle solve starts from the last one's root (the trims
@@ -124,6 +123,17 @@ impl Flight {
                 snapped(m.thrust - thrust, (lift, thrust))
             }
         };
+        // The bracket grows from the quasi-steady amplitude (the
+        // corrections raise Φ), at least FIT_FAILED_START.
+        let from = quasi_steady.map_or(FIT_FAILED_START, |p| p.max(FIT_FAILED_START));
+        // Next to a fold whose top is known, the bracket alone: the fast
+        // solves below creep on the near-double root there (`TrimStart::Fold`).
+        if let Some(TrimStart::Fold { top }) = last {
+            let phi = bracketed_amplitude(excess, from, Some(Hint::Top(top)))?;
+            let (a, c) = at(phi);
+            return Ok((a, phi, c));
+        }
+        let fitted = self.fitted_amplitude(omega, alpha0, thrust, setup);
         // The fit through Φ = 0 and ±1 rad is only approximate for the
         // corrected model (its thrust is not quadratic in Φ): where it has
         // no root, the bracket decides from the thrust itself (a Φ whose
@@ -131,7 +141,6 @@ impl Flight {
         // quasi-steady amplitude (the corrections raise Φ; a root below it,
         // as the body's response can make, is bracketed by the first step).
         let Ok(phi) = fitted else {
-            let from = quasi_steady.map_or(FIT_FAILED_START, |p| p.max(FIT_FAILED_START));
             let phi = bracketed_amplitude(excess, from, None)?;
             let (a, c) = at(phi);
             return Ok((a, phi, c));
@@ -203,7 +212,7 @@ impl Flight {
         // The bracket grows from below the smallest root: the quasi-steady
         // amplitude (the corrections raise Φ) where it is below the fit's.
         let from = quasi_steady.map_or(phi, |p| p.min(phi));
-        let phi = bracketed_amplitude(excess, from, hint)?;
+        let phi = bracketed_amplitude(excess, from, hint.map(Hint::Root))?;
         let (a, c) = at(phi);
         Ok((a, phi, c))
     }
@@ -325,6 +334,13 @@ pub(super) enum TrimStart {
     /// excess in Φ² over ω² [ρSv²] (the quasi-steady thrust grows as
     /// (Φω)²).
     Tethered { ratio: Track, slope: f64 },
+    /// Either mode, one trim next to a fold of ⟨T⟩(Φ) whose top, Φ [rad],
+    /// is known (`corrected_climb::fold`): the bracket alone, its hump's
+    /// largest excess taken there ([`Hint::Top`]). The secants creep on the
+    /// near-double root next to a fold (11 full cycles of the free trim's
+    /// for a root 5e-4 from the top, at the rock pigeon's κ = 0.8), and
+    /// where they fail the bracket searches for the top.
+    Fold { top: f64 },
 }
 
 /// The largest relative change of Φ from one speed's free trim to the

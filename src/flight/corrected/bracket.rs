@@ -30,14 +30,17 @@ const HUMP_MARGIN: f64 = 1e-3;
 /// trims): the maximum is searched for (Brent's method, to 1e-3 in Φ where
 /// the excess is stationary, and to 1e-6 where that leaves the maximum
 /// within 1e-3 of the need below zero) until a point where the thrust
-/// suffices, and the root is bracketed below that point. A root found by
-/// a faster solve (`hint`), where it lies inside the growth's bracket,
-/// narrows that bracket first, by two evaluations HINT_WIDTH either side
-/// of it (which bracket the root where the hint is that root).
+/// suffices, and the root is bracketed below that point. What is known
+/// beforehand (`hint`, [`Hint`]) shortens this: a root found by a faster
+/// solve, where it lies inside the growth's bracket, narrows that bracket
+/// first, by two evaluations HINT_WIDTH either side of it (which bracket
+/// the root where the hint is that root); the top of a hump, where it lies
+/// inside the hump's bracket, is taken as its largest excess, with no
+/// search.
 pub(super) fn bracketed_amplitude(
     mut excess: impl FnMut(f64) -> f64,
     start: f64,
-    hint: Option<f64>,
+    hint: Option<Hint>,
 ) -> Result<f64, NoTrim> {
     let f0 = excess(0.0);
     if f0 >= 0.0 {
@@ -60,7 +63,8 @@ pub(super) fn bracketed_amplitude(
         if hump {
             // A hint on the hump that brackets a root rising with Φ: the
             // smallest root, where the hump has one top.
-            if let Some(h) = hint.filter(|&h| h > before.0 && h < hi) {
+            let inside = |h: f64| h > before.0 && h < hi;
+            if let Some(Hint::Root(h)) = hint.filter(|h| inside(h.angle())) {
                 let [a, b] = around(&mut excess, h);
                 if a.1 < 0.0 && b.1 >= 0.0 {
                     return solve::root_from(&mut excess, a, b, 1e-13).ok_or(NoTrim::Lift);
@@ -88,13 +92,21 @@ pub(super) fn bracketed_amplitude(
             // From the growth's largest excess; the finer search from the
             // first one's top, within four times its tolerance (Brent's
             // method ends with the minimiser inside a bracket of twice its
-            // tolerance about the point it gives).
-            let (mut top, mut best) = top_of((before.0, hi), HUMP_COARSE, lo);
-            if best < 0.0 && best >= -HUMP_MARGIN * f0.abs() {
-                let w = 4.0 * HUMP_COARSE * top;
-                let near = ((top - w).max(before.0), (top + w).min(hi));
-                (top, best) = top_of(near, 1e-6, (top, best));
-            }
+            // tolerance about the point it gives). A known top needs
+            // neither (NaN there: no root angle gives the lift, and the
+            // hump has no root).
+            let (top, best) = match hint {
+                Some(Hint::Top(t)) if inside(t) => (t, excess(t)),
+                _ => {
+                    let (mut top, mut best) = top_of((before.0, hi), HUMP_COARSE, lo);
+                    if best < 0.0 && best >= -HUMP_MARGIN * f0.abs() {
+                        let w = 4.0 * HUMP_COARSE * top;
+                        let near = ((top - w).max(before.0), (top + w).min(hi));
+                        (top, best) = top_of(near, 1e-6, (top, best));
+                    }
+                    (top, best)
+                }
+            };
             if best >= 0.0 {
                 let left = if top > lo.0 { lo } else { before };
                 // Near the top the excess is about best − c·(Φ − top)²,
@@ -117,7 +129,7 @@ pub(super) fn bracketed_amplitude(
         hi = (BRACKET_GROWTH * hi).min(wingbeat::FLAP_AMPLITUDE_MAX);
     };
     let (mut lo, mut hi) = (lo, (hi, f_hi));
-    if let Some(h) = hint.filter(|&h| h > lo.0 && h < hi.0) {
+    if let Some(Hint::Root(h)) = hint.filter(|h| h.angle() > lo.0 && h.angle() < hi.0) {
         // The bracket narrowed to the points either side of the hint that
         // lie inside it (a NaN among them fails the search below).
         for p in around(&mut excess, h) {
@@ -132,6 +144,27 @@ pub(super) fn bracketed_amplitude(
     }
     // The root search fails only on a NaN inside the bracket (as above).
     solve::root_from(excess, lo, hi, 1e-13).ok_or(NoTrim::Lift)
+}
+
+/// What [`bracketed_amplitude`] may know of the excess beforehand.
+#[derive(Debug, Clone, Copy)]
+pub(super) enum Hint {
+    /// A root found by a faster solve, Φ [rad].
+    Root(f64),
+    /// The top of a hump of ⟨T⟩(Φ), Φ [rad]: a fold's (∂⟨T⟩/∂Φ = 0),
+    /// for the trims at climb angles next to it. The top moves by about as
+    /// much as the angle, which changes the largest excess by about the
+    /// square of that, and the need by that itself.
+    Top(f64),
+}
+
+impl Hint {
+    /// The flap amplitude Φ of the hint [rad].
+    fn angle(self) -> f64 {
+        match self {
+            Hint::Root(p) | Hint::Top(p) => p,
+        }
+    }
 }
 
 /// A step that shrinks the thrust excess by less than this factor is slow
@@ -239,7 +272,7 @@ mod tests {
         // A hint (a faster solve's root, here to 1e-12) saves steps and
         // gives the same root, on a hump and off one; a wrong hint costs
         // its two evaluations only.
-        let counted = |f: fn(f64) -> f64, hint: Option<f64>| {
+        let counted = |f: fn(f64) -> f64, hint: Option<Hint>| {
             let calls = std::cell::Cell::new(0);
             let phi = bracketed_amplitude(
                 |p| {
@@ -255,8 +288,8 @@ mod tests {
         let hump: fn(f64) -> f64 = |p| 0.0025 - (p - 0.7) * (p - 0.7);
         for (f, root) in [(rising, 0.7), (hump, 0.65)] {
             let (plain, n) = counted(f, None);
-            let (hinted, m) = counted(f, Some(root * (1.0 + 1e-12)));
-            let (wrong, k) = counted(f, Some(root * 1.05));
+            let (hinted, m) = counted(f, Some(Hint::Root(root * (1.0 + 1e-12))));
+            let (wrong, k) = counted(f, Some(Hint::Root(root * 1.05)));
             for phi in [plain, hinted, wrong] {
                 assert!((phi - root).abs() < 1e-13, "{phi} for {root}");
             }
@@ -272,5 +305,42 @@ mod tests {
             bracketed_amplitude(short, 0.4, None),
             Err(NoTrim::Amplitude(_))
         ));
+    }
+
+    #[test]
+    fn a_known_top_is_the_humps_largest_excess() {
+        // Next to a fold whose top is known (`Hint::Top`), the hump's top
+        // is not searched for: the fold's window 2e-6 wide (as above) gives
+        // its smaller end to the root's tolerance from the top, and a hump
+        // 1e-12 short of the need has no root, in the growth's evaluations
+        // (Φ = 0, then 0.4 to π by half steps: 8) and the top's; searching
+        // for that top (to 1e-6, as it is so close to the need) takes eight
+        // more.
+        let count = |f: fn(f64) -> f64, hint: Option<Hint>| {
+            let calls = std::cell::Cell::new(0);
+            let r = bracketed_amplitude(
+                |p| {
+                    calls.set(calls.get() + 1);
+                    f(p)
+                },
+                0.4,
+                hint,
+            );
+            (r, calls.get())
+        };
+        let fold: fn(f64) -> f64 = |p| 1e-12 - (p - 0.7) * (p - 0.7);
+        let short: fn(f64) -> f64 = |p| -1e-12 - (p - 0.7) * (p - 0.7);
+        let top = Some(Hint::Top(0.7));
+        let (phi, known) = count(fold, top);
+        assert!((phi.unwrap() - (0.7 - 1e-6)).abs() < 1e-13);
+        let (none, beyond) = count(short, top);
+        assert!(matches!(none, Err(NoTrim::Amplitude(_))), "{none:?}");
+        let (searched, searches) = count(short, None);
+        assert!(matches!(searched, Err(NoTrim::Amplitude(_))));
+        assert!(
+            known <= 7 && beyond <= 9,
+            "{known} and {beyond} evaluations"
+        );
+        assert!(searches >= beyond + 8, "{searches} evaluations searching");
     }
 }

@@ -1,7 +1,7 @@
 //! The corrected model's tethered trim by its closed-form means
 //! (`corrections::tethered`).
 
-use super::bracket::{bracketed_amplitude, checked_root_angle, search_step, snapped};
+use super::bracket::{bracketed_amplitude, checked_root_angle, search_step, snapped, Hint};
 use super::{TrimStart, WARM_STEP};
 use crate::corrections;
 use crate::flight::trim::NoTrim;
@@ -78,6 +78,13 @@ impl Flight {
         };
         let last = match warm.as_deref().copied() {
             Some(Some(TrimStart::Tethered { ratio, slope })) => Some((ratio, slope)),
+            // Next to a fold whose top is known: the bracket alone.
+            Some(Some(TrimStart::Fold { top })) => {
+                let phi = bracketed_amplitude(|phi| at(phi).2, p0, Some(Hint::Top(top)))?;
+                let (a, m, _) = at(phi);
+                checked_root_angle(a)?;
+                return Ok((a, phi, m));
+            }
             _ => None,
         };
         let keep = |warm: Option<&mut Option<TrimStart>>, phi: f64, slope: f64| {

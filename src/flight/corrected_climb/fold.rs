@@ -8,6 +8,7 @@
 
 use super::{AtSpeed, CorrectedStart, Point, Points, FD_STEP, STEPS, STEP_TOL};
 use crate::flight::climb::{Climb, Limit, GAMMA_MAX};
+use crate::flight::corrected::TrimStart;
 use crate::flight::{Flight, Trim};
 use crate::solve;
 
@@ -95,8 +96,12 @@ impl Flight {
             t.power_required <= self.bird.power_available_w
                 && t.max_section_lift <= self.bird.max_lift_coefficient
         };
-        self.trim_using(at.v, p.g - d, Some(at)).is_ok_and(within)
-            && self.trim_using(at.v, p.g + d, Some(at)).is_err()
+        // Each trim knows the fold's top (`TrimStart::Fold`).
+        let trim = |g: f64| {
+            let mut top = Some(TrimStart::Fold { top: p.phi });
+            self.trim_warm(at.v, g, Some(at), Some(&mut top))
+        };
+        trim(p.g - d).is_ok_and(within) && trim(p.g + d).is_err()
     }
 
     /// Record the climb `c` found by the search on full trims at the speed
@@ -158,6 +163,49 @@ mod tests {
                         "{mode:?} v={v}: {c:?} vs {alone:?}"
                     );
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn trims_that_know_the_folds_top_are_the_cold_trims() {
+        // Next to each fold along the grid (κ = 0.9, both modes), the
+        // trims that start from its top (`TrimStart::Fold`: the bracket
+        // alone, the hump's largest excess taken at the top) are the cold
+        // trims (`Flight::trim`: the secants first, the bracket searching
+        // for the top) to the searches' 1e-13 in Φ (allowed 1e-11
+        // relative: the root is near a double one there), just below the
+        // fold, and fail with them just above it.
+        for (mode, kappa, f) in corrected_pigeons() {
+            if kappa != 0.9 {
+                continue;
+            }
+            let mut start = CorrectedStart::default();
+            let first = f.climb(10.0).unwrap();
+            f.seed_fold(&AtSpeed::new(&f, 10.0).unwrap(), &first, &mut start);
+            for v in [12.0, 14.0, 16.0, 18.0, 20.0] {
+                let at = AtSpeed::new(&f, v).unwrap();
+                let x = start.folds.predict(v).unwrap();
+                let Some(p) = at.fold(x) else {
+                    panic!("{mode:?} v={v}: no fold from {x:?}");
+                };
+                start.folds.push(v, p);
+                let d = FOLD_CHECK * (1.0 + p.g.abs());
+                let known = |g: f64| {
+                    let mut top = Some(TrimStart::Fold { top: p.phi });
+                    f.trim_warm(v, g, Some(&at), Some(&mut top))
+                };
+                let (below, cold) = (known(p.g - d), f.trim(v, p.g - d));
+                let (Ok(a), Ok(b)) = (&below, &cold) else {
+                    panic!("{mode:?} v={v}: {below:?} vs {cold:?}");
+                };
+                let e = (a.flap_amplitude / b.flap_amplitude - 1.0).abs();
+                assert!(e < 1e-11, "{mode:?} v={v}: {a:?} vs {b:?}");
+                let (above, cold) = (known(p.g + d), f.trim(v, p.g + d));
+                assert!(
+                    above.is_err() && cold.is_err(),
+                    "{mode:?} v={v}: {above:?} vs {cold:?}"
+                );
             }
         }
     }
