@@ -7,7 +7,7 @@ mod frozen;
 mod search;
 mod track;
 
-use super::corrected_climb::{AtSpeed, CorrectedStart};
+use super::corrected_climb::{AtSpeed, CorrectedStart, FoldSearch};
 use super::{Flight, Mode};
 use crate::solve;
 use crate::wingbeat;
@@ -302,12 +302,16 @@ impl Flight {
             }
         }
         let width = 1e-4 + 1e-3 * g_t.abs();
-        let found = match root_near(excess, g_t, width, lo) {
-            Some(g) => self.classify_root(v, g, at),
+        // Where the search closes in on a fold, the fold solved (`FoldSearch`).
+        let mut fold = FoldSearch::new(at);
+        let found = match root_near(excess, g_t, width, lo, |a, b| fold.known(self, a, b)) {
+            Some(g) => fold.climb().or_else(|| self.classify_root(v, g, at)),
             None => self.climb_general_at(v, at),
         };
         if let (Some(at), Some(c)) = (at, &found) {
-            self.seed_fold(at, c, &mut start.corrected);
+            if !fold.record(&mut start.corrected) {
+                self.seed_fold(at, c, &mut start.corrected);
+            }
         }
         found
     }

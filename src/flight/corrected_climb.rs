@@ -29,6 +29,8 @@ use std::cell::Cell;
 
 mod fold;
 
+pub(in crate::flight) use fold::FoldSearch;
+
 use super::climb::{Climb, Extrapolate, Limit, Track};
 use super::corrected::checked_root_angle;
 use super::{Flight, Mode};

@@ -15,7 +15,7 @@ pub fn root(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, tol: f64) -> Option<f
 /// [`root`] with f(a) = `fa` and f(b) = `fb` already known (the same
 /// steps, without evaluating the ends again).
 pub fn root_from(f: impl FnMut(f64) -> f64, a: (f64, f64), b: (f64, f64), tol: f64) -> Option<f64> {
-    root_across_jumps(f, a, b, tol, |_| false)
+    root_across_jumps(f, a, b, tol, |_| false, |_, _| None)
 }
 
 /// [`root_from`] where `f` stands for values it does not have by a marker
@@ -23,12 +23,18 @@ pub fn root_from(f: impl FnMut(f64) -> f64, a: (f64, f64), b: (f64, f64), tol: f
 /// bracket is marked, its value says only which side the root is on, and
 /// the bracket is bisected (regula falsi from the other end would creep
 /// towards the jump, its points landing on that end's side each time).
+/// Before each such bisection the caller may know the root another way
+/// from the bracket (`known`, given each end and whether it is marked, the
+/// end on the side of a's sign first; a climb's search: the fold of the
+/// trims, solved from the trim at the feasible end); its root, where it
+/// gives one, ends the search.
 pub fn root_across_jumps(
     mut f: impl FnMut(f64) -> f64,
     (mut a, mut fa): (f64, f64),
     (mut b, mut fb): (f64, f64),
     tol: f64,
     marked: impl Fn(f64) -> bool,
+    mut known: impl FnMut((f64, bool), (f64, bool)) -> Option<f64>,
 ) -> Option<f64> {
     if !(fa.is_finite() && fb.is_finite()) {
         return None;
@@ -59,6 +65,11 @@ pub fn root_across_jumps(
             c = a + nudge.copysign(b - a);
         } else if (c - b).abs() < nudge {
             c = b + nudge.copysign(a - b);
+        }
+        if marked_a || marked_b {
+            if let Some(r) = known((a, marked_a), (b, marked_b)) {
+                return Some(r);
+            }
         }
         if !(c > a.min(b) && c < a.max(b)) || marked_a || marked_b {
             c = 0.5 * (a + b);
@@ -233,7 +244,8 @@ mod tests {
                 calls.set(calls.get() + 1);
                 f(x)
             };
-            let r = root_across_jumps(g, (0.0, -0.003), (1.0, 1.0), 1e-11, marked).unwrap();
+            let r = root_across_jumps(g, (0.0, -0.003), (1.0, 1.0), 1e-11, marked, |_, _| None);
+            let r = r.unwrap();
             assert!((r - 0.3).abs() < 1e-11, "{r}");
             calls.get()
         };

@@ -76,8 +76,8 @@ impl Flight {
                     Ok(((power - pa) / pa, cl / cmax - 1.0))
                 };
                 let excess = |x| excess_of(excesses(x), g0, x);
-                let next = match root_near(excess, g, width, lo) {
-                    None if first && retry => root_near(excess, cold.0, cold.1, lo)?,
+                let next = match root_near(excess, g, width, lo, |_, _| None) {
+                    None if first && retry => root_near(excess, cold.0, cold.1, lo, |_, _| None)?,
                     other => other?,
                 };
                 first = false;

@@ -4,7 +4,7 @@
 //! (and the route where they fail).
 
 use super::{Climb, Limit, ANGLE_TOL, GAMMA_MAX};
-use crate::flight::corrected_climb::AtSpeed;
+use crate::flight::corrected_climb::{AtSpeed, FoldSearch};
 use crate::flight::trim::NoTrim;
 use crate::flight::Flight;
 use crate::solve;
@@ -42,8 +42,10 @@ impl Flight {
             return Some(self.limited_climb(v, GAMMA_MAX, Limit::Angle));
         }
         let ends = ((lo, f_lo), (GAMMA_MAX, f_hi));
-        let g = solve::root_across_jumps(excess, ends.0, ends.1, ANGLE_TOL, is_no_trim)?;
-        self.classify_root(v, g, at)
+        let mut fold = FoldSearch::new(at);
+        let known = |a, b| fold.known(self, a, b);
+        let g = solve::root_across_jumps(excess, ends.0, ends.1, ANGLE_TOL, is_no_trim, known)?;
+        fold.climb().or_else(|| self.classify_root(v, g, at))
     }
 
     /// Relative excesses over the power and stall limits at speed v and
@@ -134,11 +136,14 @@ impl Flight {
 /// lies, `width` away and then eightfold wider, within [lo, GAMMA_MAX]
 /// (a `g` outside it, extrapolated along a grid, is moved to its end);
 /// None if six widenings, or the end of that range, find no sign change.
+/// Next to a jump to no trim the root may be known another way (`known`,
+/// as in `solve::root_across_jumps`).
 pub(super) fn root_near(
     mut excess: impl FnMut(f64) -> f64,
     g: f64,
     width: f64,
     lo: f64,
+    known: impl FnMut((f64, bool), (f64, bool)) -> Option<f64>,
 ) -> Option<f64> {
     let g = g.max(lo).min(GAMMA_MAX);
     let fg = excess(g);
@@ -157,7 +162,7 @@ pub(super) fn root_near(
             } else {
                 ((other, f_other), (g, fg))
             };
-            return solve::root_across_jumps(excess, a, b, ANGLE_TOL, is_no_trim);
+            return solve::root_across_jumps(excess, a, b, ANGLE_TOL, is_no_trim, known);
         }
         if other == GAMMA_MAX || other == lo {
             return None;
@@ -196,9 +201,58 @@ fn is_no_trim(e: f64) -> bool {
 
 #[cfg(test)]
 mod tests {
-    use crate::flight::fixtures::swept_corrected_bird;
+    use super::*;
+    use crate::flight::fixtures::{pigeon, stroke, swept_corrected_bird};
     use crate::flight::{Flight, Mode, NoTrim, Stroke};
     use crate::physiology::BirdType;
+
+    #[test]
+    fn a_search_that_closes_in_on_a_fold_solves_for_it() {
+        // The corrected pigeon at κ = 0.9, whose climbs end at the fold of
+        // ⟨T⟩(Φ) (the trims end there: a jump to no trim). The search from
+        // the tethered climb's angle, bisecting across the jump to its
+        // 1e-11, against the same search that solves for the fold once its
+        // bracket is FOLD_BRACKET wide (`FoldSearch`): the same climb angle
+        // (allowed 1e-9 rad, the fold's own test's tolerance; measured
+        // 4e-13), in at least fifteen trims fewer, the fold's own three
+        // (one at the bracket's end, one either side of the fold) counted:
+        // measured 21–24 and 3 against 42–44.
+        use crate::corrections::{Corrections, Model};
+        for mode in [Mode::Tethered, Mode::Free] {
+            let f = Flight::new(pigeon(), stroke(0.9), 1.225, mode)
+                .unwrap()
+                .with_model(Model::Corrected(Corrections::ALL))
+                .unwrap();
+            for v in [10.0, 14.0, 18.0] {
+                let at = AtSpeed::new(&f, v);
+                let g0 = f.glide_angle(v).unwrap();
+                let lo = g0 + 1e-12 * (1.0 + g0.abs());
+                let calls = std::cell::Cell::new(0);
+                let excess = |g: f64| {
+                    calls.set(calls.get() + 1);
+                    f.excess(v, g0, g, at.as_ref())
+                };
+                let g_t = f.climb_tethered(v, &mut Default::default()).unwrap().angle;
+                let width = 1e-4 + 1e-3 * g_t.abs();
+                let bisected = root_near(excess, g_t, width, lo, |_, _| None).unwrap();
+                let trims = calls.replace(0);
+                let mut fold = FoldSearch::new(at.as_ref());
+                let known = |a, b| fold.known(&f, a, b);
+                let solved = root_near(excess, g_t, width, lo, known).unwrap();
+                let at_fold = fold.climb().expect("a fold");
+                assert_eq!(at_fold.angle, solved);
+                assert!(
+                    (solved - bisected).abs() < 1e-9,
+                    "{mode:?} v={v}: {solved} vs {bisected}"
+                );
+                assert!(
+                    calls.get() + 3 + 15 <= trims,
+                    "{mode:?} v={v}: {} trims against {trims}",
+                    calls.get()
+                );
+            }
+        }
+    }
 
     #[test]
     fn the_sweeps_surplus_thrust_is_no_trim_and_no_climb() {

@@ -27,6 +27,12 @@ const FOLD_CHECK: f64 = 1e-7;
 /// the search places the jump to 1e-11 rad (measured: the two agree to
 /// 1e-12 at κ = 0.9; a fold farther away is another branch's).
 const FOLD_SEED: f64 = 1e-8;
+/// The width of a search's bracket of climb angles across a jump to no
+/// trim at which the fold is solved for instead [rad per (1 + |γ|)]
+/// ([`FoldSearch`]): bisection would take some seventeen more trims to
+/// the search's 1e-11, and the fold's Broyden solve converges from the
+/// trim at the feasible end there (Φ within about √(1e-6) of the top).
+const FOLD_BRACKET: f64 = 1e-6;
 
 impl AtSpeed<'_> {
     /// The fold of the trims near `x`: the (γ, Φ) where the thrust
@@ -59,6 +65,78 @@ impl AtSpeed<'_> {
             phi,
             a,
         })
+    }
+}
+
+/// A climb's search on full trims in the corrected model
+/// (`solve::root_across_jumps`) that closes in on a jump to no trim: once
+/// its bracket, feasible below and without a trim above, is FOLD_BRACKET
+/// wide, the fold solved from the trim at the feasible end, where it lies
+/// in the bracket (to FOLD_SEED) and is the trims' limit
+/// (`Flight::is_trims_fold`). Tried once a search; where it fails the
+/// search bisects on.
+pub(in crate::flight) struct FoldSearch<'s, 'a> {
+    at: Option<&'s AtSpeed<'a>>,
+    tried: bool,
+    found: Option<Point>,
+}
+
+impl<'s, 'a> FoldSearch<'s, 'a> {
+    /// A search at the speed of `at` (None: the paper's model, no folds).
+    pub(in crate::flight) fn new(at: Option<&'s AtSpeed<'a>>) -> Self {
+        FoldSearch {
+            at,
+            tried: false,
+            found: None,
+        }
+    }
+
+    /// `solve::root_across_jumps`' `known` for the bracket from `lo`
+    /// (feasible where not marked) to `hi` (no trim where marked) [rad]:
+    /// the fold's climb angle, where found.
+    pub(in crate::flight) fn known(
+        &mut self,
+        flight: &Flight,
+        (lo, lo_marked): (f64, bool),
+        (hi, hi_marked): (f64, bool),
+    ) -> Option<f64> {
+        let at = self.at?;
+        if self.tried || lo_marked || !hi_marked || hi - lo > FOLD_BRACKET * (1.0 + lo.abs()) {
+            return None;
+        }
+        self.tried = true;
+        let t = flight.trim_using(at.v, lo, Some(at)).ok()?;
+        let x = Point {
+            g: lo,
+            phi: t.flap_amplitude,
+            a: t.root_angle,
+        };
+        let inside = |p: &Point| p.g >= lo - FOLD_SEED && p.g <= hi + FOLD_SEED;
+        let p = at.fold(x).filter(inside)?;
+        self.found = flight.is_trims_fold(at, &p).then_some(p);
+        self.found.map(|p| p.g)
+    }
+
+    /// The climb at the fold found, if the search ended there.
+    pub(in crate::flight) fn climb(&self) -> Option<Climb> {
+        let (at, p) = (self.at?, self.found?);
+        Some(Climb {
+            rate: at.v * p.g.sin(),
+            angle: p.g,
+            limited_by: Limit::Amplitude,
+        })
+    }
+
+    /// Record the fold found, if any, as a start for
+    /// [`Flight::climb_at_fold`]; whether there was one.
+    pub(in crate::flight) fn record(&self, start: &mut CorrectedStart) -> bool {
+        match (self.at, self.found) {
+            (Some(at), Some(p)) => {
+                start.folds.push(at.v, p);
+                true
+            }
+            _ => false,
+        }
     }
 }
 
