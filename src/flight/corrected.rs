@@ -28,7 +28,8 @@ impl Flight {
     /// solved together for (ᾱ_g0, Φ) from the fit's root by Broyden's
     /// method, and where that fails Φ by the secant method with ᾱ_g0
     /// solved at each Φ (the lift is a cubic in it); where the fit has no
-    /// root, a bracket on Φ.
+    /// root, a bracket on Φ; next to a fold whose top is known
+    /// (`TrimStart::Fold`), the bracket alone.
     pub(super) fn trim_general(
         &self,
         omega: f64,

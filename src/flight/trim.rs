@@ -126,8 +126,9 @@ impl Flight {
         self.trim_warm(v, gamma, at, None)
     }
 
-    /// [`Flight::trim_using`] started, in free flight with the corrected
-    /// model, from the last trim along a grid (`warm`, which it updates).
+    /// [`Flight::trim_using`] started, in the corrected model, from the
+    /// last trims along a grid (`warm`, which it updates), or next to a
+    /// fold of ⟨T⟩(Φ) from its top (`TrimStart::Fold`).
     pub(super) fn trim_warm(
         &self,
         v: f64,

@@ -14,7 +14,8 @@ impl Flight {
     /// by the secant method from the quasi-steady closed form's amplitude
     /// (the same wing without the amplitude and frequency corrections), or
     /// along a grid from the last trims (`warm`, which it updates), at speed
-    /// v [m/s] for the mean lift and thrust [ρSv²].
+    /// v [m/s] for the mean lift and thrust [ρSv²]; next to a fold whose
+    /// top is known (`TrimStart::Fold`), by the bracket alone.
     pub(in crate::flight) fn trim_tethered_corrected(
         &self,
         ev: &corrections::tethered::Tethered,
