@@ -212,11 +212,11 @@ mod tests {
         // ⟨T⟩(Φ) (the trims end there: a jump to no trim). The search from
         // the tethered climb's angle, bisecting across the jump to its
         // 1e-11, against the same search that solves for the fold once its
-        // bracket is FOLD_BRACKET wide (`FoldSearch`): the same climb angle
-        // (allowed 1e-9 rad, the fold's own test's tolerance; measured
-        // 4e-13), in at least fifteen trims fewer, the fold's own three
+        // bracket is narrow enough (`FoldSearch`, from 1e-3 rad): the same
+        // climb angle (allowed 1e-9 rad, the fold's own test's tolerance;
+        // measured 4e-13), in at least 25 trims fewer, the fold's own three
         // (one at the bracket's end, one either side of the fold) counted:
-        // measured 21–24 and 3 against 42–44.
+        // measured 11–14 and 3 against 42–44.
         use crate::corrections::{Corrections, Model};
         for mode in [Mode::Tethered, Mode::Free] {
             let f = Flight::new(pigeon(), stroke(0.9), 1.225, mode)
@@ -246,7 +246,7 @@ mod tests {
                     "{mode:?} v={v}: {solved} vs {bisected}"
                 );
                 assert!(
-                    calls.get() + 3 + 15 <= trims,
+                    calls.get() + 3 + 25 <= trims,
                     "{mode:?} v={v}: {} trims against {trims}",
                     calls.get()
                 );

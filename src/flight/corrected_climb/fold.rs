@@ -9,7 +9,7 @@
 use super::{AtSpeed, CorrectedStart, Point, Points, FD_STEP, STEPS, STEP_TOL};
 use crate::flight::climb::{Climb, Limit, GAMMA_MAX};
 use crate::flight::corrected::TrimStart;
-use crate::flight::{Flight, Trim};
+use crate::flight::{Flight, NoTrim, Trim};
 use crate::solve;
 
 /// Relative step of the central difference ∂⟨T⟩/∂Φ at a fold [-]: its
@@ -27,57 +27,70 @@ const FOLD_CHECK: f64 = 1e-7;
 /// the search places the jump to 1e-11 rad (measured: the two agree to
 /// 1e-12 at κ = 0.9; a fold farther away is another branch's).
 const FOLD_SEED: f64 = 1e-8;
-/// The width of a search's bracket of climb angles across a jump to no
+/// The widths of a search's bracket of climb angles across a jump to no
 /// trim at which the fold is solved for instead [rad per (1 + |γ|)]
-/// ([`FoldSearch`]): bisection would take some seventeen more trims to
-/// the search's 1e-11, and the fold's Broyden solve converges from the
-/// trim at the feasible end there (Φ within about √(1e-6) of the top).
-const FOLD_BRACKET: f64 = 1e-6;
+/// ([`FoldSearch`]), one try at each: bisection to the search's 1e-11
+/// would take some 27 trims from the first; from its trim at the feasible
+/// end the fold's Broyden solve converges at the rock pigeon's κ = 0.8
+/// and 0.9 (measured: 1e-3 against 1e-6 alone, −5 % and −10 % of the
+/// tethered and free work), and the second is for where it does not.
+const FOLD_BRACKETS: [f64; 2] = [1e-3, 1e-6];
 
 impl AtSpeed<'_> {
     /// The fold of the trims near `x`: the (γ, Φ) where the thrust
     /// balance holds and ⟨T⟩ is largest over Φ, ⟨T⟩ − need = 0 and
-    /// ∂⟨T⟩/∂Φ = 0 (by a central difference of ±FOLD_STEP·Φ), by Broyden's
-    /// method; the trims exist below it and not above it in γ. None where
-    /// the solve fails or the point is not a maximum of ⟨T⟩ over Φ.
+    /// ∂⟨T⟩/∂Φ = 0 ([`AtSpeed::fold_residual`]), by Broyden's method; the
+    /// trims exist below it and not above it in γ. None where the solve
+    /// fails or the point is not a maximum of ⟨T⟩ over Φ.
     fn fold(&self, x: Point) -> Option<Point> {
         if x.a.is_finite() {
             self.guess.set(x.a);
         }
-        let thrust = |g: f64, phi: f64| self.state(g, phi).map(|s| s.thrust);
         let residual = |[g, phi]: [f64; 2]| {
             if g.is_nan() || g.abs() >= GAMMA_MAX {
                 return None;
             }
-            let h = FOLD_STEP * phi;
-            let (up, down) = (thrust(g, phi + h)?, thrust(g, phi - h)?);
-            Some([thrust(g, phi)?, (up - down) / (2.0 * h)])
+            self.fold_residual(g, phi)
         };
         let h = [FD_STEP * x.g.abs().max(1e-2), FD_STEP * x.phi];
         let tol = |[g, phi]: [f64; 2]| [STEP_TOL * g.abs().max(1e-3), 1e-9 * phi];
         let ([g, phi], _) = solve::broyden(residual, [x.g, x.phi], None, h, tol, STEPS)?;
         let a = self.guess.get();
-        // A maximum: the thrust falls on both sides.
-        let top = thrust(g, phi)?;
+        self.is_top(g, phi).then_some(Point { g, phi, a })
+    }
+
+    /// The fold's residuals at climb angle γ and flap amplitude Φ [rad]:
+    /// ⟨T⟩ − need [ρSv²] and ∂⟨T⟩/∂Φ [ρSv² per rad], by a central
+    /// difference of ±FOLD_STEP·Φ.
+    pub(super) fn fold_residual(&self, g: f64, phi: f64) -> Option<[f64; 2]> {
+        let thrust = |phi: f64| self.state(g, phi).map(|s| s.thrust);
+        let h = FOLD_STEP * phi;
+        let (up, down) = (thrust(phi + h)?, thrust(phi - h)?);
+        Some([thrust(phi)?, (up - down) / (2.0 * h)])
+    }
+
+    /// Whether ⟨T⟩ at climb angle γ is largest over Φ at `phi` [rad]: it
+    /// falls FOLD_CURVE·Φ either side.
+    pub(super) fn is_top(&self, g: f64, phi: f64) -> bool {
+        let thrust = |phi: f64| self.state(g, phi).map(|s| s.thrust);
         let side = FOLD_CURVE * phi;
-        (thrust(g, phi + side)? < top && thrust(g, phi - side)? < top).then_some(Point {
-            g,
-            phi,
-            a,
+        let top = thrust(phi);
+        top.is_some_and(|t| {
+            thrust(phi + side).is_some_and(|u| u < t) && thrust(phi - side).is_some_and(|d| d < t)
         })
     }
 }
 
 /// A climb's search on full trims in the corrected model
 /// (`solve::root_across_jumps`) that closes in on a jump to no trim: once
-/// its bracket, feasible below and without a trim above, is FOLD_BRACKET
-/// wide, the fold solved from the trim at the feasible end, where it lies
-/// in the bracket (to FOLD_SEED) and is the trims' limit
-/// (`Flight::is_trims_fold`). Tried once a search; where it fails the
-/// search bisects on.
+/// its bracket, feasible below and without a trim above, is as narrow as
+/// the next of FOLD_BRACKETS, the fold solved from the trim at the
+/// feasible end, where it lies in the bracket (to FOLD_SEED) and is the
+/// trims' limit (`Flight::is_trims_fold`). Where it fails the search
+/// bisects on.
 pub(in crate::flight) struct FoldSearch<'s, 'a> {
     at: Option<&'s AtSpeed<'a>>,
-    tried: bool,
+    tries: usize,
     found: Option<Point>,
 }
 
@@ -86,7 +99,7 @@ impl<'s, 'a> FoldSearch<'s, 'a> {
     pub(in crate::flight) fn new(at: Option<&'s AtSpeed<'a>>) -> Self {
         FoldSearch {
             at,
-            tried: false,
+            tries: 0,
             found: None,
         }
     }
@@ -101,10 +114,11 @@ impl<'s, 'a> FoldSearch<'s, 'a> {
         (hi, hi_marked): (f64, bool),
     ) -> Option<f64> {
         let at = self.at?;
-        if self.tried || lo_marked || !hi_marked || hi - lo > FOLD_BRACKET * (1.0 + lo.abs()) {
+        let width = *FOLD_BRACKETS.get(self.tries)?;
+        if lo_marked || !hi_marked || hi - lo > width * (1.0 + lo.abs()) {
             return None;
         }
-        self.tried = true;
+        self.tries += 1;
         let t = flight.trim_using(at.v, lo, Some(at)).ok()?;
         let x = Point {
             g: lo,
@@ -170,16 +184,27 @@ impl Flight {
     /// end (within the limits below it, none above it).
     fn is_trims_fold(&self, at: &AtSpeed, p: &Point) -> bool {
         let d = FOLD_CHECK * (1.0 + p.g.abs());
-        let within = |t: Trim| {
-            t.power_required <= self.bird.power_available_w
-                && t.max_section_lift <= self.bird.max_lift_coefficient
-        };
-        // Each trim knows the fold's top (`TrimStart::Fold`).
-        let trim = |g: f64| {
-            let mut top = Some(TrimStart::Fold { top: p.phi });
-            self.trim_warm(at.v, g, Some(at), Some(&mut top))
-        };
-        trim(p.g - d).is_ok_and(within) && trim(p.g + d).is_err()
+        let trim = |g: f64| self.trim_from_top(at.v, g, Some(at), p.phi);
+        trim(p.g - d).is_ok_and(|t| self.is_within_limits(&t)) && trim(p.g + d).is_err()
+    }
+
+    /// The trim at speed v [m/s] and climb angle γ [rad] next to a fold
+    /// whose top is Φ = `top` [rad] (`TrimStart::Fold`), with the speed's
+    /// set-up `at` if built.
+    pub(super) fn trim_from_top(
+        &self,
+        v: f64,
+        g: f64,
+        at: Option<&AtSpeed>,
+        top: f64,
+    ) -> Result<Trim, NoTrim> {
+        self.trim_warm(v, g, at, Some(&mut Some(TrimStart::Fold { top })))
+    }
+
+    /// Whether the trim `t` is within the power available and c_l,max.
+    pub(super) fn is_within_limits(&self, t: &Trim) -> bool {
+        t.power_required <= self.bird.power_available_w
+            && t.max_section_lift <= self.bird.max_lift_coefficient
     }
 
     /// Record the climb `c` found by the search on full trims at the speed
