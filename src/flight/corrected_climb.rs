@@ -28,6 +28,7 @@
 use std::cell::Cell;
 
 mod fold;
+mod level_fold;
 
 pub(in crate::flight) use fold::FoldSearch;
 

@@ -127,7 +127,7 @@ impl Flight {
             scan.push(c.map_or(f64::INFINITY, |c| -c.rate));
             limits.push(c.map(|c| c.limited_by));
             climbs.extend(c.map(|c| (v, c)));
-            margins.push(self.relative_margin(self.margins_of(t.as_ref())).0);
+            margins.push(self.level_margin_of(t.as_ref()).0);
         }
         let ranges: Vec<f64> = speeds.iter().zip(&powers).map(|(v, p)| p / v).collect();
         let (mut search_p, mut search_r) = (None, None);
@@ -194,12 +194,14 @@ impl Flight {
                 let below_at = |v: f64| self.limit_at(v, -1.0, &mut below.borrow_mut());
                 let above_at = |v: f64| self.limit_at(v, 1.0, &mut above.borrow_mut());
                 let known = |i: usize| (speeds[i], margins[i]);
+                let ends = |m: &dyn Fn(f64) -> f64, a: f64, b: f64| ((a, m(a)), (b, m(b)));
                 min_speed = Some(
                     match (0..SCAN_POINTS).rposition(|i| speeds[i] < v_in && margins[i] < 0.0) {
                         Some(i) => if i + 1 < SCAN_POINTS && speeds[i + 1] < v_in {
-                            solve::root_from(margin_below, known(i), known(i + 1), SPEED_TOL)
+                            self.margin_root(margin_below, known(i), known(i + 1))
                         } else {
-                            solve::root(margin_below, speeds[i], v_in, SPEED_TOL)
+                            let (a, b) = ends(&margin_below, speeds[i], v_in);
+                            self.margin_root(margin_below, a, b)
                         }
                         .map_or_else(|| below_at(v_in), below_at),
                         None => below_at(speeds[0]),
@@ -208,9 +210,10 @@ impl Flight {
                 max_speed = Some(
                     match (0..SCAN_POINTS).position(|i| speeds[i] > v_in && margins[i] < 0.0) {
                         Some(j) => if j > 0 && speeds[j - 1] > v_in {
-                            solve::root_from(margin_above, known(j - 1), known(j), SPEED_TOL)
+                            self.margin_root(margin_above, known(j - 1), known(j))
                         } else {
-                            solve::root(margin_above, v_in, speeds[j], SPEED_TOL)
+                            let (a, b) = ends(&margin_above, v_in, speeds[j]);
+                            self.margin_root(margin_above, a, b)
                         }
                         .map_or_else(|| above_at(v_in), above_at),
                         None => above_at(speeds[SCAN_POINTS - 1]),

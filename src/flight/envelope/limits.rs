@@ -5,8 +5,23 @@
 
 use super::super::corrected::TrimStart;
 use super::super::trim::Trim;
-use super::LimitedSpeed;
+use super::{LimitedSpeed, SPEED_TOL};
 use crate::flight::{Flight, Limit};
+use crate::solve;
+
+/// The relative level margin where there is no level trim [-]: a marker,
+/// not a margin (a trim's would need twice the power available, or twice
+/// c_l,max, exactly), next to which the speed limits' root searches
+/// bisect ([`Flight::margin_root`]).
+pub(super) const NO_LEVEL_TRIM: f64 = -1.0;
+
+/// The relative widths of a speed limit's bracket across a jump to no
+/// level trim at which the speed where the level trims end is solved for
+/// [-], one try at each (as the climbs' folds, `FOLD_BRACKETS`): from the
+/// trim at the feasible end of the first the level fold's solve converges
+/// at the rock pigeon's κ = 0.8 (measured: tethered and free envelopes
+/// −4 % and −9 % against 1e-6 alone), the second is for where it does not.
+const LEVEL_FOLD_BRACKETS: [f64; 2] = [1e-2, 1e-6];
 
 impl Flight {
     /// Level-flight margins at v: power available − required [W] and
@@ -30,15 +45,46 @@ impl Flight {
     /// Level-flight margin: the smaller of the relative power and stall
     /// margins (≥ 0 where level flight is possible), and which one it is,
     /// the trim started from `level` (updated); where there is no trim,
-    /// the margins of [`Flight::margins_of`] and [`Limit::Amplitude`] (no
-    /// flap amplitude up to π trims).
+    /// the marker NO_LEVEL_TRIM and [`Limit::Amplitude`] (no flap
+    /// amplitude up to π trims).
     pub(super) fn level_margin(&self, v: f64, level: &mut Option<TrimStart>) -> (f64, Limit) {
-        let trim = self.trim_warm(v, 0.0, None, Some(level)).ok();
-        let margin = self.relative_margin(self.margins_of(trim.as_ref()));
+        self.level_margin_of(self.trim_warm(v, 0.0, None, Some(level)).ok().as_ref())
+    }
+
+    /// [`Flight::level_margin`] of the level trim `trim`, if any.
+    pub(super) fn level_margin_of(&self, trim: Option<&Trim>) -> (f64, Limit) {
         match trim {
-            Some(_) => margin,
-            None => (margin.0, Limit::Amplitude),
+            Some(t) => self.relative_margin(self.margins_of(Some(t))),
+            None => (NO_LEVEL_TRIM, Limit::Amplitude),
         }
+    }
+
+    /// A speed limit: the root of a level margin `m` (relative, as
+    /// [`Flight::level_margin`]'s) between the speeds (v, m(v)) `a` and
+    /// `b`, to SPEED_TOL. Next to a speed without a level trim the bracket
+    /// is bisected, and once it is as narrow as the next of
+    /// LEVEL_FOLD_BRACKETS the speed where the level trims end at a fold of
+    /// ⟨T⟩(Φ) is solved for instead (`Flight::level_fold_speed`, the
+    /// corrected model's), where that is where they end. Regula falsi had crept towards the
+    /// jump to no trim: 40 trims to the rock pigeon's minimum speed at
+    /// κ = 0.8 in free flight (measured).
+    pub(super) fn margin_root(
+        &self,
+        m: impl FnMut(f64) -> f64,
+        a: (f64, f64),
+        b: (f64, f64),
+    ) -> Option<f64> {
+        let mut tries = 0;
+        let known = |(x, no_x): (f64, bool), (y, no_y): (f64, bool)| {
+            let width = *LEVEL_FOLD_BRACKETS.get(tries)?;
+            if no_x == no_y || (x - y).abs() > width * x.abs().max(y.abs()) {
+                return None;
+            }
+            tries += 1;
+            let (inside, outside) = if no_x { (y, x) } else { (x, y) };
+            self.level_fold_speed(inside, outside)
+        };
+        solve::root_across_jumps(m, a, b, SPEED_TOL, |m| m == NO_LEVEL_TRIM, known)
     }
 
     /// The limit that binds at the speed limit `v` found by a root search
@@ -104,9 +150,55 @@ impl Flight {
 
 #[cfg(test)]
 mod tests {
+    use super::*;
     use crate::corrections::{Corrections, Model};
     use crate::flight::fixtures::{pigeon, stroke};
     use crate::flight::{Flight, Limit, Mode, NoTrim};
+
+    #[test]
+    fn a_speed_limit_where_the_level_trims_end_is_solved_at_the_fold() {
+        // The same pigeon (κ = 0.8, corrected): its minimum speed, where
+        // the level trims end at a fold of ⟨T⟩(Φ), by `margin_root` (the
+        // level fold solved once the bracket is 1e-2 wide) against the same
+        // bracket bisected to the limits' 1e-10 alone: the same speed to
+        // 2e-10 relative (measured 1e-11), in at least twenty level trims
+        // fewer, the fold's own three (at the bracket's end and either side
+        // of the fold) counted (measured 3 and 3 against 29). The fold's solve alone from the bracket's
+        // feasible end gives it too, to 1e-11 (the solve stops at steps of
+        // 1e-12 in speed; measured 1.5e-12 from the two starts).
+        for mode in [Mode::Tethered, Mode::Free] {
+            let f = Flight::new(pigeon(), stroke(0.8), 1.225, mode)
+                .unwrap()
+                .with_model(Model::Corrected(Corrections::ALL))
+                .unwrap();
+            let (lo, hi) = (12.0, 12.6);
+            let calls = std::cell::Cell::new(0);
+            let margin = |v: f64| {
+                calls.set(calls.get() + 1);
+                f.level_margin(v, &mut None).0
+            };
+            let (a, b) = ((lo, margin(lo)), (hi, margin(hi)));
+            assert_eq!(a.1, NO_LEVEL_TRIM, "{mode:?}");
+            calls.set(0);
+            let no_trim = |m: f64| m == NO_LEVEL_TRIM;
+            let tol = SPEED_TOL;
+            let bisected = solve::root_across_jumps(margin, a, b, tol, no_trim, |_, _| None);
+            let bisected = bisected.unwrap();
+            let trims = calls.replace(0);
+            let solved = f.margin_root(margin, a, b).unwrap();
+            assert!(
+                (solved / bisected - 1.0).abs() < 2e-10,
+                "{mode:?}: {solved} vs {bisected}"
+            );
+            assert!(
+                calls.get() + 3 + 20 <= trims,
+                "{mode:?}: {} trims against {trims}",
+                calls.get()
+            );
+            let alone = f.level_fold_speed(hi, lo).unwrap();
+            assert!((alone / solved - 1.0).abs() < 1e-11, "{mode:?}: {alone}");
+        }
+    }
 
     #[test]
     fn a_speed_limit_where_the_level_trims_end_is_the_amplitude_limit() {
