@@ -354,7 +354,7 @@ const ITERATIONS: usize = 40;
 
 #[cfg(test)]
 mod tests {
-    use super::super::fixtures::{pigeon, stroke};
+    use super::super::fixtures::{corrected_pigeon, stroke};
     use super::super::{Bird, Mode, Stroke};
     use super::*;
     use crate::corrections::{Corrections, Model};
@@ -368,10 +368,7 @@ mod tests {
         // (a full cycle analysis with its own response) at three other angles,
         // to 1e-12 of the lift (the nodes' rounding, amplified by the
         // extrapolation to 0.6 rad, is about 1e-13).
-        let f = Flight::new(pigeon(), stroke(0.5), 1.225, Mode::Free)
-            .unwrap()
-            .with_model(Model::Corrected(Corrections::ALL))
-            .unwrap();
+        let f = corrected_pigeon(0.5, Mode::Free);
         let (v, phi) = (10.0, 0.6);
         let omega = f.omega(v);
         let lift = |a: f64| f.cycle_using(omega, a, phi, None).mean.lift;
@@ -437,10 +434,7 @@ mod tests {
         // the user to lower a twist ratio that is already 0 (the wing
         // makes thrust: c_T > 0).
         for mode in [Mode::Tethered, Mode::Free] {
-            let f = Flight::new(pigeon(), stroke(0.0), 1.225, mode)
-                .unwrap()
-                .with_model(Model::Corrected(Corrections::ALL))
-                .unwrap();
+            let f = corrected_pigeon(0.0, mode);
             assert!(f.tethered.thrust > 0.0);
             let mut lift = 0;
             for k in 0..16 {
@@ -466,10 +460,7 @@ mod tests {
         // linear solve would miss it by 1.4–2.5 % at 8–15 m/s.
         let mut lift_capped = false;
         for kappa in [0.0, 0.5] {
-            let f = Flight::new(pigeon(), stroke(kappa), 1.225, Mode::Free)
-                .unwrap()
-                .with_model(Model::Corrected(Corrections::ALL))
-                .unwrap();
+            let f = corrected_pigeon(kappa, Mode::Free);
             let mut trimmed = 0;
             for k in 0..25 {
                 let v = 3.0 + 0.5 * k as f64;
@@ -502,10 +493,7 @@ mod tests {
         // rounding can change (the lift at some Φ on the way, or the
         // thrust at Φ = π), so the verdict is looked for on a fine grid of
         // those speeds too.
-        let f = Flight::new(pigeon(), stroke(0.0), 1.225, Mode::Free)
-            .unwrap()
-            .with_model(Model::Corrected(Corrections::ALL))
-            .unwrap();
+        let f = corrected_pigeon(0.0, Mode::Free);
         lift_capped |= (0..20).any(|k| f.trim(4.0 + 0.05 * k as f64, 0.0) == Err(NoTrim::Lift));
         assert!(lift_capped);
         assert!(NoTrim::Lift.explain(4.5, 0.0).contains("fly faster"));

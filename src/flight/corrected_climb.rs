@@ -430,9 +430,8 @@ impl Flight {
 
 #[cfg(test)]
 mod tests {
-    use super::super::fixtures::{pigeon, stroke};
+    use super::super::fixtures::corrected_pigeon;
     use super::*;
-    use crate::corrections::{Corrections, Model};
 
     /// The pigeon in the corrected model, in both modes and at twist
     /// ratios 0, 0.5 and 0.9.
@@ -440,10 +439,7 @@ mod tests {
         let mut out = vec![];
         for mode in [Mode::Tethered, Mode::Free] {
             for kappa in [0.0, 0.5, 0.9] {
-                let f = Flight::new(pigeon(), stroke(kappa), 1.225, mode)
-                    .unwrap()
-                    .with_model(Model::Corrected(Corrections::ALL))
-                    .unwrap();
+                let f = corrected_pigeon(kappa, mode);
                 out.push((mode, kappa, f));
             }
         }

@@ -19,6 +19,16 @@ pub(crate) fn stroke(kappa: f64) -> Stroke {
     }
 }
 
+/// [`pigeon`] flying [`stroke`]`(kappa)` in `mode` at sea level in the
+/// corrected model (every correction).
+pub(crate) fn corrected_pigeon(kappa: f64, mode: Mode) -> Flight {
+    use crate::corrections::{Corrections, Model};
+    Flight::new(pigeon(), stroke(kappa), 1.225, mode)
+        .unwrap()
+        .with_model(Model::Corrected(Corrections::ALL))
+        .unwrap()
+}
+
 /// A bird of the randomised sweep of realistic birds: of type `kind`,
 /// `(mass [kg], span [m], area [m²])` with the physiology's defaults,
 /// flying `stroke` in free flight at sea level in the paper's model.

@@ -202,7 +202,7 @@ fn is_no_trim(e: f64) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::flight::fixtures::{pigeon, stroke, swept_corrected_bird};
+    use crate::flight::fixtures::{corrected_pigeon, swept_corrected_bird};
     use crate::flight::{Flight, Mode, NoTrim, Stroke};
     use crate::physiology::BirdType;
 
@@ -217,12 +217,8 @@ mod tests {
         // measured 4e-13), in at least 25 trims fewer, the fold's own three
         // (one at the bracket's end, one either side of the fold) counted:
         // measured 11–14 and 3 against 42–44.
-        use crate::corrections::{Corrections, Model};
         for mode in [Mode::Tethered, Mode::Free] {
-            let f = Flight::new(pigeon(), stroke(0.9), 1.225, mode)
-                .unwrap()
-                .with_model(Model::Corrected(Corrections::ALL))
-                .unwrap();
+            let f = corrected_pigeon(0.9, mode);
             for v in [10.0, 14.0, 18.0] {
                 let at = AtSpeed::new(&f, v);
                 let g0 = f.glide_angle(v).unwrap();

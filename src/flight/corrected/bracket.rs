@@ -239,6 +239,21 @@ pub(in crate::flight) fn checked_root_angle(a: f64) -> Result<f64, NoTrim> {
 mod tests {
     use super::*;
 
+    /// [`bracketed_amplitude`] of `f` from 0.4 with `hint`, and how many
+    /// evaluations of `f` it took.
+    fn counted(f: fn(f64) -> f64, hint: Option<Hint>) -> (Result<f64, NoTrim>, usize) {
+        let calls = std::cell::Cell::new(0);
+        let phi = bracketed_amplitude(
+            |p| {
+                calls.set(calls.get() + 1);
+                f(p)
+            },
+            0.4,
+            hint,
+        );
+        (phi, calls.get())
+    }
+
     #[test]
     fn bracket_finds_a_window_narrower_than_its_step() {
         // The excess 0.0025 − (Φ − 0.7)² is positive only on (0.65, 0.75);
@@ -272,17 +287,9 @@ mod tests {
         // A hint (a faster solve's root, here to 1e-12) saves steps and
         // gives the same root, on a hump and off one; a wrong hint costs
         // its two evaluations only.
-        let counted = |f: fn(f64) -> f64, hint: Option<Hint>| {
-            let calls = std::cell::Cell::new(0);
-            let phi = bracketed_amplitude(
-                |p| {
-                    calls.set(calls.get() + 1);
-                    f(p)
-                },
-                0.4,
-                hint,
-            );
-            (phi.unwrap(), calls.get())
+        let counted = |f, hint| {
+            let (phi, n) = counted(f, hint);
+            (phi.unwrap(), n)
         };
         let rising: fn(f64) -> f64 = |p| p * p - 0.49;
         let hump: fn(f64) -> f64 = |p| 0.0025 - (p - 0.7) * (p - 0.7);
@@ -316,26 +323,14 @@ mod tests {
         // (Φ = 0, then 0.4 to π by half steps: 8) and the top's; searching
         // for that top (to 1e-6, as it is so close to the need) takes eight
         // more.
-        let count = |f: fn(f64) -> f64, hint: Option<Hint>| {
-            let calls = std::cell::Cell::new(0);
-            let r = bracketed_amplitude(
-                |p| {
-                    calls.set(calls.get() + 1);
-                    f(p)
-                },
-                0.4,
-                hint,
-            );
-            (r, calls.get())
-        };
         let fold: fn(f64) -> f64 = |p| 1e-12 - (p - 0.7) * (p - 0.7);
         let short: fn(f64) -> f64 = |p| -1e-12 - (p - 0.7) * (p - 0.7);
         let top = Some(Hint::Top(0.7));
-        let (phi, known) = count(fold, top);
+        let (phi, known) = counted(fold, top);
         assert!((phi.unwrap() - (0.7 - 1e-6)).abs() < 1e-13);
-        let (none, beyond) = count(short, top);
+        let (none, beyond) = counted(short, top);
         assert!(matches!(none, Err(NoTrim::Amplitude(_))), "{none:?}");
-        let (searched, searches) = count(short, None);
+        let (searched, searches) = counted(short, None);
         assert!(matches!(searched, Err(NoTrim::Amplitude(_))));
         assert!(
             known <= 7 && beyond <= 9,

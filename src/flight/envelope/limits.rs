@@ -152,7 +152,7 @@ impl Flight {
 mod tests {
     use super::*;
     use crate::corrections::{Corrections, Model};
-    use crate::flight::fixtures::{pigeon, stroke};
+    use crate::flight::fixtures::{corrected_pigeon, pigeon, stroke};
     use crate::flight::{Flight, Limit, Mode, NoTrim};
 
     #[test]
@@ -161,16 +161,14 @@ mod tests {
         // the level trims end at a fold of ⟨T⟩(Φ), by `margin_root` (the
         // level fold solved once the bracket is 1e-2 wide) against the same
         // bracket bisected to the limits' 1e-10 alone: the same speed to
-        // 2e-10 relative (measured 1e-11), in at least twenty level trims
+        // 2e-10 relative (measured 5e-11), in at least twenty level trims
         // fewer, the fold's own three (at the bracket's end and either side
-        // of the fold) counted (measured 3 and 3 against 29). The fold's solve alone from the bracket's
-        // feasible end gives it too, to 1e-11 (the solve stops at steps of
-        // 1e-12 in speed; measured 1.5e-12 from the two starts).
+        // of the fold) counted (measured 3 and 3 against 29). The fold's
+        // solve alone from the bracket's feasible end gives it too, to
+        // 1e-11 (the solve stops at steps of 1e-12 in speed; measured
+        // 1.5e-12 from the two starts).
         for mode in [Mode::Tethered, Mode::Free] {
-            let f = Flight::new(pigeon(), stroke(0.8), 1.225, mode)
-                .unwrap()
-                .with_model(Model::Corrected(Corrections::ALL))
-                .unwrap();
+            let f = corrected_pigeon(0.8, mode);
             let (lo, hi) = (12.0, 12.6);
             let calls = std::cell::Cell::new(0);
             let margin = |v: f64| {
