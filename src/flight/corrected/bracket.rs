@@ -152,9 +152,9 @@ pub(super) enum Hint {
     /// A root found by a faster solve, Φ [rad].
     Root(f64),
     /// The top of a hump of ⟨T⟩(Φ), Φ [rad]: a fold's (∂⟨T⟩/∂Φ = 0),
-    /// for the trims at climb angles next to it. The top moves by about as
-    /// much as the angle, which changes the largest excess by about the
-    /// square of that, and the need by that itself.
+    /// for the trims at climb angles or speeds next to it. The top moves
+    /// by about as much as the angle or speed, which changes the largest
+    /// excess by about the square of that, and the need by that itself.
     Top(f64),
 }
 

@@ -294,10 +294,7 @@ mod tests {
                 };
                 start.folds.push(v, p);
                 let d = FOLD_CHECK * (1.0 + p.g.abs());
-                let known = |g: f64| {
-                    let mut top = Some(TrimStart::Fold { top: p.phi });
-                    f.trim_warm(v, g, Some(&at), Some(&mut top))
-                };
+                let known = |g: f64| f.trim_from_top(v, g, Some(&at), p.phi);
                 let (below, cold) = (known(p.g - d), f.trim(v, p.g - d));
                 let (Ok(a), Ok(b)) = (&below, &cold) else {
                     panic!("{mode:?} v={v}: {below:?} vs {cold:?}");

@@ -19,8 +19,9 @@ pub(super) const NO_LEVEL_TRIM: f64 = -1.0;
 /// level trim at which the speed where the level trims end is solved for
 /// [-], one try at each (as the climbs' folds, `FOLD_BRACKETS`): from the
 /// trim at the feasible end of the first the level fold's solve converges
-/// at the rock pigeon's κ = 0.8 (measured: tethered and free envelopes
-/// −4 % and −9 % against 1e-6 alone), the second is for where it does not.
+/// at the rock pigeon's κ = 0.8 (measured: its tethered and free
+/// envelopes −9 % each against 1e-6 alone), the second is for where it
+/// does not.
 const LEVEL_FOLD_BRACKETS: [f64; 2] = [1e-2, 1e-6];
 
 impl Flight {
