@@ -59,6 +59,16 @@ impl AtSpeed<'_> {
         self.is_top(g, phi).then_some(Point { g, phi, a })
     }
 
+    /// [`AtSpeed::fold`] from climb angle `g` [rad] with the Φ and root
+    /// angle of the trim `t`.
+    fn fold_from(&self, t: &Trim, g: f64) -> Option<Point> {
+        self.fold(Point {
+            g,
+            phi: t.flap_amplitude,
+            a: t.root_angle,
+        })
+    }
+
     /// The fold's residuals at climb angle γ and flap amplitude Φ [rad]:
     /// ⟨T⟩ − need [ρSv²] and ∂⟨T⟩/∂Φ [ρSv² per rad], by a central
     /// difference of ±FOLD_STEP·Φ.
@@ -120,13 +130,8 @@ impl<'s, 'a> FoldSearch<'s, 'a> {
         }
         self.tries += 1;
         let t = flight.trim_using(at.v, lo, Some(at)).ok()?;
-        let x = Point {
-            g: lo,
-            phi: t.flap_amplitude,
-            a: t.root_angle,
-        };
         let inside = |p: &Point| p.g >= lo - FOLD_SEED && p.g <= hi + FOLD_SEED;
-        let p = at.fold(x).filter(inside)?;
+        let p = at.fold_from(&t, lo).filter(inside)?;
         self.found = flight.is_trims_fold(at, &p).then_some(p);
         self.found.map(|p| p.g)
     }
@@ -185,7 +190,7 @@ impl Flight {
     fn is_trims_fold(&self, at: &AtSpeed, p: &Point) -> bool {
         let d = FOLD_CHECK * (1.0 + p.g.abs());
         let trim = |g: f64| self.trim_from_top(at.v, g, Some(at), p.phi);
-        trim(p.g - d).is_ok_and(|t| self.is_within_limits(&t)) && trim(p.g + d).is_err()
+        self.trims_end(trim, p.g - d, p.g + d)
     }
 
     /// The trim at speed v [m/s] and climb angle γ [rad] next to a fold
@@ -201,10 +206,20 @@ impl Flight {
         self.trim_warm(v, g, at, Some(&mut Some(TrimStart::Fold { top })))
     }
 
-    /// Whether the trim `t` is within the power available and c_l,max.
-    pub(super) fn is_within_limits(&self, t: &Trim) -> bool {
-        t.power_required <= self.bird.power_available_w
-            && t.max_section_lift <= self.bird.max_lift_coefficient
+    /// Whether the trims by `trim` (at a climb angle or a speed) end
+    /// between `inside` and `outside`: there is one within the power
+    /// available and c_l,max at `inside`, and none at `outside`.
+    pub(super) fn trims_end(
+        &self,
+        trim: impl Fn(f64) -> Result<Trim, NoTrim>,
+        inside: f64,
+        outside: f64,
+    ) -> bool {
+        let within = |t: Trim| {
+            t.power_required <= self.bird.power_available_w
+                && t.max_section_lift <= self.bird.max_lift_coefficient
+        };
+        trim(inside).is_ok_and(within) && trim(outside).is_err()
     }
 
     /// Record the climb `c` found by the search on full trims at the speed
@@ -218,12 +233,10 @@ impl Flight {
         let Ok(t) = self.trim_using(at.v, g, Some(at)) else {
             return;
         };
-        let x = Point {
-            g: c.angle,
-            phi: t.flap_amplitude,
-            a: t.root_angle,
-        };
-        if let Some(p) = at.fold(x).filter(|p| (p.g - c.angle).abs() <= FOLD_SEED) {
+        if let Some(p) = at
+            .fold_from(&t, c.angle)
+            .filter(|p| (p.g - c.angle).abs() <= FOLD_SEED)
+        {
             start.folds.push(at.v, p);
         }
     }

@@ -58,8 +58,6 @@ impl Flight {
         }
         let out = (outside - inside).signum();
         let trim = |u: f64| self.trim_from_top(u, 0.0, at(u).as_ref(), phi);
-        let ends = trim(v - out * d).is_ok_and(|t| self.is_within_limits(&t))
-            && trim(v + out * d).is_err();
-        ends.then_some(v)
+        self.trims_end(trim, v - out * d, v + out * d).then_some(v)
     }
 }
