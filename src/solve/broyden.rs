@@ -39,7 +39,8 @@ fn linear_solve<const N: usize>(mut j: Jacobian<N>, mut b: [f64; N]) -> Option<[
 /// root to about that step, and the step is not taken (a converged step's
 /// change of f is mostly rounding, and would spoil the Jacobian that the
 /// caller may start its next solve from). Returns the root (the last point
-/// f was evaluated at) and the last Jacobian; None where f fails (None, or
+/// f was evaluated at, also where `x0` is the root and the Jacobian is
+/// built by differences, whose points come first) and the last Jacobian; None where f fails (None, or
 /// a value not finite), the Jacobian is singular, `steps` steps do not
 /// converge, or STALL steps in a row do not lower the least residual
 /// (its 2-norm) reached so far: where there is no root nearby (past a fold
@@ -54,22 +55,28 @@ pub fn broyden<const N: usize>(
 ) -> Option<([f64; N], Jacobian<N>)> {
     let mut eval = |x: [f64; N]| f(x).filter(|r| r.iter().all(|v| v.is_finite()));
     let mut x = x0;
-    let mut fx = eval(x)?;
-    let mut j = match jac {
-        Some(j) => j,
-        None => {
-            let mut j = [[0.0; N]; N];
-            for c in 0..N {
-                let mut xc = x;
-                xc[c] += h[c];
-                let fc = eval(xc)?;
-                for r in 0..N {
-                    j[r][c] = (fc[r] - fx[r]) / h[c];
-                }
-            }
-            j
+    // The differences' points are evaluated before x0, so that the point
+    // returned is always the last one evaluated (callers keep the state
+    // of their last evaluation as the root's): a start that is already
+    // the root returns at once.
+    let mut columns = [[0.0; N]; N];
+    if jac.is_none() {
+        for (c, column) in columns.iter_mut().enumerate() {
+            let mut xc = x;
+            xc[c] += h[c];
+            *column = eval(xc)?;
         }
-    };
+    }
+    let mut fx = eval(x)?;
+    let mut j = jac.unwrap_or_else(|| {
+        let mut j = [[0.0; N]; N];
+        for (c, fc) in columns.iter().enumerate() {
+            for r in 0..N {
+                j[r][c] = (fc[r] - fx[r]) / h[c];
+            }
+        }
+        j
+    });
     let norm = |f: &[f64; N]| f.iter().map(|v| v * v).sum::<f64>();
     let (mut least, mut stalled) = (norm(&fx), 0);
     for _ in 0..=steps {
@@ -152,6 +159,29 @@ mod tests {
         };
         assert!(broyden(none, [0.3, 0.2], None, [1e-7; 2], |_| [1e-14; 2], 200).is_none());
         assert!(calls.get() < 50, "{} evaluations", calls.get());
+    }
+
+    #[test]
+    fn the_root_returned_is_the_last_point_evaluated() {
+        // Callers keep the state of their last evaluation as the root's
+        // (the corrected climbs' limits, the free trim's cycle). From a
+        // start that is already the root, with the Jacobian by
+        // differences, the differences' points must not come last: the
+        // state kept would be 1e-6 off the root (the corrected climbs then
+        // saw the other limit exceeded at a kink and searched afresh).
+        for start in [[1.0, 2.0], [1.3, 1.7]] {
+            let last = std::cell::Cell::new([f64::NAN; 2]);
+            let f = |p: [f64; 2]| {
+                last.set(p);
+                Some([p[0] + p[1] - 3.0, p[0] * p[1] - 2.0])
+            };
+            let (r, _) = broyden(f, start, None, [1e-6; 2], |_| [1e-12; 2], 30).expect("converges");
+            assert_eq!(r, last.get(), "from {start:?}");
+            assert!(
+                (r[0] - 1.0).abs() < 1e-12 && (r[1] - 2.0).abs() < 1e-12,
+                "{r:?}"
+            );
+        }
     }
 
     #[test]
