@@ -120,11 +120,21 @@ impl Flight {
         let (mut start, mut level) = (ClimbStart::default(), None);
         let (mut powers, mut scan, mut margins) = (Vec::new(), Vec::new(), Vec::new());
         let (mut limits, mut climbs) = (Vec::new(), Vec::new());
-        for &v in &speeds {
+        // The scan's best climb so far (its index) and the climbs' start
+        // after the speed that follows it (see the best climb below).
+        let (mut best, mut after_best) = (None::<usize>, None);
+        for (i, &v) in speeds.iter().enumerate() {
             let (t, c) = self.level_trim_and_climb(v, &mut start, &mut level);
             let t = t.ok();
             powers.push(t.map_or(f64::INFINITY, |t| t.power_required));
             scan.push(c.map_or(f64::INFINITY, |c| -c.rate));
+            if best.is_some_and(|k| i == k + 1) {
+                after_best = Some(start);
+            }
+            // The first least, as `solve::least` takes it.
+            if best.is_none_or(|k| scan[i] < scan[k]) {
+                best = Some(i);
+            }
             limits.push(c.map(|c| c.limited_by));
             climbs.extend(c.map(|c| (v, c)));
             margins.push(self.level_margin_of(t.as_ref()).0);
@@ -139,6 +149,14 @@ impl Flight {
             |v| power(v, &mut search_r) / v,
             MINIMISER_TOL,
         );
+        // The best climb's searches start from the scan's climbs up to the
+        // speed after its best (roots next to theirs), not from its last
+        // speed's: a corrected climb started from 200 m/s fails there, and
+        // the search on full trims that follows costs about 40 times a
+        // warm climb.
+        if let Some(s) = after_best {
+            start = s;
+        }
         // The climbs of the scan and of the search, to take the best one's
         // from (the searches return a speed they evaluated or a scan
         // speed; a climb started afresh there can land on another branch).
