@@ -91,8 +91,21 @@ impl Flight {
     /// The climb in tethered flight, where every limit is a smooth scalar
     /// function of x = sin γ in closed form: c_T·(Φω)² = (D + W x)/(2ρSv²)
     /// − T_glide(α0(cos γ)). Each limit is solved on its own by Newton's
-    /// method with its exact derivative; the first to bind wins.
+    /// method with its exact derivative; the first to bind wins, and a
+    /// stall limit that fails there (in a window of angles) is solved
+    /// below it.
     fn climb_tethered(&self, v: f64, start: &mut ClimbStart) -> Option<Climb> {
+        self.climb_tethered_windowed(v, start).map(|(c, _)| c)
+    }
+
+    /// [`Flight::climb_tethered`], and the sine of the climb angle where the
+    /// first limits bound before a stall limit's window moved the climb
+    /// below it (None where none did).
+    fn climb_tethered_windowed(
+        &self,
+        v: f64,
+        start: &mut ClimbStart,
+    ) -> Option<(Climb, Option<f64>)> {
         let ct = self.tethered.thrust;
         if ct <= 0.0 {
             return None;
@@ -208,12 +221,33 @@ impl Flight {
         solve_limit!(Limit::Stall, stall(sl.per_alpha1_root), t_root);
         solve_limit!(Limit::Stall, stall(sl.per_alpha1_tip), t_tip);
         solve_limit!(Limit::Amplitude, amplitude, t_amplitude);
+        // The stall limits alone are not monotone in the climb angle: with
+        // a twist ratio near 1 one can hold at the glide and fail only in
+        // a window of angles, and a Newton solve started from the last
+        // speeds' root can land above the window. The climb must hold both
+        // where it is: where one fails there, the climb is its root below,
+        // bracketed from the glide (where it holds), and the check repeats
+        // (each time at a smaller angle). A limit fails by more than 1e-9
+        // of c_l,max: at its own root the stall excess is rounding, and a
+        // window that narrow changes no climb by more than its tolerance.
+        let first = best.0;
+        for _ in 0..4 {
+            let n_best = need(best.0);
+            let failing = [sl.per_alpha1_root, sl.per_alpha1_tip]
+                .into_iter()
+                .find(|&c1| stall(c1)(n_best).0 > 1e-9 * cmax);
+            let Some(c1) = failing else { break };
+            let g = stall(c1);
+            let x = solve::newton(|x| g(need(x)), x_glide, best.0, x_glide.max(0.0), ANGLE_TOL);
+            best = (x, Limit::Stall);
+        }
         let angle = best.0.asin();
-        Some(Climb {
+        let climb = Climb {
             rate: v * best.0,
             angle,
             limited_by: best.1,
-        })
+        };
+        Some((climb, (best.0 < first).then_some(first)))
     }
 
     /// The climb in free flight, or with the corrected model: the paper's
@@ -230,7 +264,7 @@ impl Flight {
         start: &mut ClimbStart,
         shared: Option<&AtSpeed>,
     ) -> Option<Climb> {
-        let Some(tethered) = self.climb_tethered(v, start) else {
+        let Some((tethered, above_window)) = self.climb_tethered_windowed(v, start) else {
             // Where the closed form's glide stalls there is no climb. In
             // the paper's model (free flight here) the glide is the closed
             // form's: the wings do not flap, so the body does not move.
@@ -283,8 +317,13 @@ impl Flight {
             return self.climb_general_at(v, at);
         }
         if self.mode == Mode::Free && self.model.is_quadratic() {
+            // Where a stall window moved the tethered climb below the
+            // first limits' angle, the free climb is also searched from
+            // there: the body's response moves the window (a free climb
+            // can relieve the stall above the tethered one's edge).
+            let above = above_window.map(f64::asin);
             return self
-                .climb_free_frozen(v, g0, g_t, &mut start.free_offset)
+                .climb_free_frozen(v, g0, g_t, above, &mut start.free_offset)
                 .or_else(|| self.climb_general_at(v, at));
         }
         // The corrected model: (γ, Φ) solved together from the last speed's
@@ -430,6 +469,62 @@ mod tests {
             let f = Flight::new(b, s, 1.225, Mode::Free).unwrap();
             assert_climbs_match_general_search(&f, 1e-9, &format!("κ={kappa}"));
         }
+    }
+
+    #[test]
+    fn climbs_hold_a_stall_limit_that_fails_only_in_a_window() {
+        // A 16 g bat at κ = 0.924 (from a randomised sweep): below about
+        // 5.22 m/s its stall limit holds at the glide and fails in a window
+        // of climb angles that holds the power limit's angle, so the climb
+        // is the window's lower edge; above, the window lies below it and
+        // the power limit binds (the climb jumps there, 2.9 → 3.5 m/s).
+        // Along a grid that comes down from above, each Newton solve of the
+        // stall limit started from the last root, above the window, and the
+        // climbs kept the power limit inside it (c_l up to 1.70 against
+        // c_l,max = 1.6; the envelope's best climb took one). Each climb
+        // must hold both limits where it is (the trim there: power and c_l
+        // to 1e-9 of theirs; the stall limit is solved to 1e-11 in the
+        // angle), equal the cold climb (1e-10 m/s, as above) and the
+        // search on full trims (1e-8 m/s, as above).
+        use crate::flight::BirdSpec;
+        use crate::physiology::BirdType;
+        let bird = BirdSpec {
+            bird_type: Some(BirdType::Bat),
+            ..BirdSpec::new(0.0159, 0.277, 0.00925)
+        }
+        .resolve(11.0)
+        .unwrap();
+        let s = Stroke {
+            frequency_hz: 11.0,
+            twist_ratio: 0.924,
+            mean_twist_gradient: -0.239,
+            ..Default::default()
+        };
+        let f = Flight::new(bird, s, 1.225, Mode::Tethered).unwrap();
+        let (cl_max, p_max) = (f.bird.max_lift_coefficient, f.bird.power_available_w);
+        let speeds: Vec<f64> = (0..41).map(|k| 5.4 - 0.01 * k as f64).collect();
+        let mut limits = std::collections::BTreeSet::new();
+        for (&v, c) in speeds.iter().zip(f.climbs(&speeds)) {
+            let c = c.unwrap();
+            let t = f.trim(v, c.angle).unwrap();
+            assert!(
+                t.max_section_lift <= cl_max * (1.0 + 1e-9),
+                "v={v}: {c:?} {t:?}"
+            );
+            assert!(
+                t.power_required <= p_max * (1.0 + 1e-9),
+                "v={v}: {c:?} {t:?}"
+            );
+            let cold = f.climb(v).unwrap();
+            assert!((c.rate - cold.rate).abs() < 1e-10, "v={v}: {c:?} {cold:?}");
+            let search = f.climb_general(v).unwrap();
+            assert!(
+                (c.rate - search.rate).abs() < 1e-8,
+                "v={v}: {c:?} {search:?}"
+            );
+            limits.insert(c.limited_by.name());
+        }
+        assert_eq!(limits.len(), 2, "the grid crosses the jump: {limits:?}");
     }
 
     #[test]

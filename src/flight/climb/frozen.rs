@@ -32,12 +32,15 @@ impl Flight {
     /// (widened eightfold as needed): a root of the same excess in fewer
     /// evaluations; from γ_t where that finds none, and also from γ_t
     /// where it lies more than [`BRANCH_GAP`] below γ_t (the larger root
-    /// is the climb).
+    /// is the climb). Where a stall window moved the tethered climb below
+    /// the angle where its first limits bound (`above`), the rounds also
+    /// start from that angle, and the larger root is the climb.
     pub(super) fn climb_free_frozen(
         &self,
         v: f64,
         g0: f64,
         g_t: f64,
+        above: Option<f64>,
         offset: &mut Track,
     ) -> Option<Climb> {
         let lo = g0 + 1e-12 * (1.0 + g0.abs());
@@ -90,13 +93,13 @@ impl Flight {
             }
             None
         };
-        let (g, excesses) = match warm {
+        let found = match warm {
             Some((g, width)) => {
                 // Where the rounds from the last speeds' offset fail after
                 // a first root (the offset extrapolated from far speeds, as
                 // in the envelope's searches after its scan, can start them
                 // on a root that later rounds lose), those from γ_t decide.
-                let found = rounds(g, width, true).or_else(|| rounds(cold.0, cold.1, false))?;
+                let found = rounds(g, width, true).or_else(|| rounds(cold.0, cold.1, false));
                 // A climb found from the last speeds far below the tethered
                 // one is checked from γ_t: where the stall limit holds only
                 // outside a window of angles (at a twist ratio near 1), the
@@ -104,12 +107,19 @@ impl Flight {
                 // the window's lower edge past the speed where the window
                 // drops below the power limit's angle; the climb is the
                 // largest feasible angle.
-                match (g_t - found.0 > BRANCH_GAP).then(|| rounds(cold.0, cold.1, false)) {
-                    Some(Some(c)) if c.0 > found.0 => c,
-                    _ => found,
-                }
+                found.map(|found| {
+                    match (g_t - found.0 > BRANCH_GAP).then(|| rounds(cold.0, cold.1, false)) {
+                        Some(Some(c)) if c.0 > found.0 => c,
+                        _ => found,
+                    }
+                })
             }
-            None => rounds(cold.0, cold.1, false)?,
+            None => rounds(cold.0, cold.1, false),
+        };
+        let from_above = above.and_then(|a| rounds(a, 1e-4 + 1e-3 * a.abs(), false));
+        let (g, excesses) = match (found, from_above) {
+            (Some(f), Some(a)) if a.0 > f.0 => a,
+            (found, from_above) => found.or(from_above)?,
         };
         offset.push(v, g - g_t);
         Some(self.classify_from(v, g, excesses))
