@@ -13,6 +13,7 @@ use std::cell::RefCell;
 mod best_climb;
 mod limits;
 use best_climb::best_climb_crossing;
+use limits::NO_LEVEL_TRIM;
 
 /// A speed and the limit that sets it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -52,6 +53,17 @@ pub struct Envelope {
 const SCAN_MIN: f64 = 0.3;
 const SCAN_MAX: f64 = 200.0;
 const SCAN_POINTS: usize = 96;
+/// The envelope's scan ends after `HOPELESS_RUN` speeds in a row whose
+/// level flight needs more than `HOPELESS` times both the power available
+/// and the least level power found below (or that have no level trim,
+/// once such a run has begun). Above the speed of least power the power
+/// rises as v³ (parasite and profile drag), so no characteristic speed
+/// lies past such a run: the maximum speed (power = available) is below
+/// it, and so is the longest range, since P/v there is at least
+/// 4/4^⅓ = 2.5 times the least power's over its speed. An assumption about
+/// the power curve's shape, checked on a randomised sweep (see the README).
+const HOPELESS: f64 = 4.0;
+const HOPELESS_RUN: usize = 3;
 /// Relative tolerance of the speed limits (roots of the margins).
 pub(super) const SPEED_TOL: f64 = 1e-10;
 /// Relative tolerance of the minimising speeds of smooth curves (least
@@ -104,6 +116,12 @@ impl Flight {
     /// where the best climb's speed cannot fly level (climbing can relieve
     /// a stall, so a best climb can lie below the minimum level speed).
     pub fn envelope(&self) -> Envelope {
+        self.envelope_scanning(HOPELESS)
+    }
+
+    /// [`Flight::envelope`] with the scan's end at `hopeless` times the
+    /// power (see [`HOPELESS`]; infinite for the whole scan).
+    fn envelope_scanning(&self, hopeless_factor: f64) -> Envelope {
         let speeds = scan_grid();
         // The level power at v, the trim started from `level`: each search
         // below keeps its own, its speeds closing in on its answer (the
@@ -123,9 +141,28 @@ impl Flight {
         // The scan's best climb so far (its index) and the climbs' start
         // after the speed that follows it (see the best climb below).
         let (mut best, mut after_best) = (None::<usize>, None);
+        // The least level power so far [W] and the run of hopeless speeds
+        // (see `HOPELESS`) that ends the scan.
+        let (mut least, mut hopeless) = (f64::INFINITY, 0);
+        let pa = self.bird.power_available_w;
         for (i, &v) in speeds.iter().enumerate() {
+            if hopeless >= HOPELESS_RUN {
+                // Past the scan's end: no level trim and no climb.
+                powers.push(f64::INFINITY);
+                scan.push(f64::INFINITY);
+                limits.push(None);
+                margins.push(NO_LEVEL_TRIM);
+                continue;
+            }
             let (t, c) = self.level_trim_and_climb(v, &mut start, &mut level);
             let t = t.ok();
+            let bound = hopeless_factor * pa.max(least);
+            hopeless = match t.map(|t| t.power_required) {
+                Some(p) if p > bound => hopeless + 1,
+                None if hopeless > 0 => hopeless + 1,
+                _ => 0,
+            };
+            least = least.min(t.map_or(f64::INFINITY, |t| t.power_required));
             powers.push(t.map_or(f64::INFINITY, |t| t.power_required));
             scan.push(c.map_or(f64::INFINITY, |c| -c.rate));
             if best.is_some_and(|k| i == k + 1) {
@@ -506,6 +543,28 @@ mod tests {
             et.best_climb.unwrap().speed,
             ef.best_climb.unwrap().speed
         ));
+    }
+
+    #[test]
+    fn the_scans_end_changes_no_envelope() {
+        // The scan ends past a run of speeds needing four times the power
+        // (`HOPELESS`): an assumption about the power curve's shape. The
+        // envelopes must be those of the whole scan, bit for bit, for the
+        // pigeon at twist ratios 0–0.9 in both models and modes (the
+        // randomised sweep in the README checks more birds).
+        use crate::corrections::{Corrections, Model};
+        for mode in [Mode::Tethered, Mode::Free] {
+            for kappa in [0.0, 0.5, 0.8, 0.9] {
+                for model in [Model::Paper, Model::Corrected(Corrections::ALL)] {
+                    let f = Flight::new(pigeon(), stroke(kappa), 1.225, mode)
+                        .unwrap()
+                        .with_model(model)
+                        .unwrap();
+                    let whole = f.envelope_scanning(f64::INFINITY);
+                    assert_eq!(f.envelope(), whole, "{mode:?} κ={kappa} {}", model.name());
+                }
+            }
+        }
     }
 
     #[test]
