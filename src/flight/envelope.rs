@@ -63,6 +63,7 @@ const SCAN_POINTS: usize = 96;
 /// 4/4^⅓ = 2.5 times the least power's over its speed. An assumption about
 /// the power curve's shape, checked on a randomised sweep (see the README).
 const HOPELESS: f64 = 4.0;
+/// The run of hopeless speeds that ends the scan ([`HOPELESS`]).
 const HOPELESS_RUN: usize = 3;
 /// Relative tolerance of the speed limits (roots of the margins).
 pub(super) const SPEED_TOL: f64 = 1e-10;
@@ -119,8 +120,8 @@ impl Flight {
         self.envelope_scanning(HOPELESS)
     }
 
-    /// [`Flight::envelope`] with the scan's end at `hopeless` times the
-    /// power (see [`HOPELESS`]; infinite for the whole scan).
+    /// [`Flight::envelope`] with the scan's end at `hopeless_factor` times
+    /// the power ([`HOPELESS`]; infinite for the whole scan).
     fn envelope_scanning(&self, hopeless_factor: f64) -> Envelope {
         let speeds = scan_grid();
         // The level power at v, the trim started from `level`: each search

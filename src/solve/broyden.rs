@@ -40,7 +40,8 @@ fn linear_solve<const N: usize>(mut j: Jacobian<N>, mut b: [f64; N]) -> Option<[
 /// change of f is mostly rounding, and would spoil the Jacobian that the
 /// caller may start its next solve from). Returns the root (the last point
 /// f was evaluated at, also where `x0` is the root and the Jacobian is
-/// built by differences, whose points come first) and the last Jacobian; None where f fails (None, or
+/// built by differences, whose points come first) and the last Jacobian;
+/// None where f fails (None, or
 /// a value not finite), the Jacobian is singular, `steps` steps do not
 /// converge, or STALL steps in a row do not lower the least residual
 /// (its 2-norm) reached so far: where there is no root nearby (past a fold
