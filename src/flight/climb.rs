@@ -98,7 +98,7 @@ impl Flight {
         self.climb_tethered_windowed(v, start).map(|(c, _)| c)
     }
 
-    /// [`Flight::climb_tethered`], and the sine of the climb angle where the
+    /// [`Flight::climb_tethered`], and the climb angle [rad] where the
     /// first limits bound before a stall limit's window moved the climb
     /// below it (None where none did).
     fn climb_tethered_windowed(
@@ -247,7 +247,7 @@ impl Flight {
             angle,
             limited_by: best.1,
         };
-        Some((climb, (best.0 < first).then_some(first)))
+        Some((climb, (best.0 < first).then(|| first.asin())))
     }
 
     /// The climb in free flight, or with the corrected model: the paper's
@@ -321,9 +321,8 @@ impl Flight {
             // first limits' angle, the free climb is also searched from
             // there: the body's response moves the window (a free climb
             // can relieve the stall above the tethered one's edge).
-            let above = above_window.map(f64::asin);
             return self
-                .climb_free_frozen(v, g0, g_t, above, &mut start.free_offset)
+                .climb_free_frozen(v, g0, g_t, above_window, &mut start.free_offset)
                 .or_else(|| self.climb_general_at(v, at));
         }
         // The corrected model: (γ, Φ) solved together from the last speed's

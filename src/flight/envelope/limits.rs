@@ -66,9 +66,9 @@ impl Flight {
     /// is bisected, and once it is as narrow as the next of
     /// LEVEL_FOLD_BRACKETS the speed where the level trims end at a fold of
     /// ⟨T⟩(Φ) is solved for instead (`Flight::level_fold_speed`, the
-    /// corrected model's), where that is where they end. Regula falsi had crept towards the
-    /// jump to no trim: 40 trims to the rock pigeon's minimum speed at
-    /// κ = 0.8 in free flight (measured).
+    /// corrected model's), where that is where they end. Regula falsi had
+    /// crept towards the jump to no trim: 40 trims to the rock pigeon's
+    /// minimum speed at κ = 0.8 in free flight (measured).
     pub(super) fn margin_root(
         &self,
         m: impl FnMut(f64) -> f64,
