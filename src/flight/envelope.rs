@@ -12,7 +12,7 @@ use std::cell::RefCell;
 
 mod best_climb;
 mod limits;
-use best_climb::best_climb_crossing;
+use best_climb::{best_climb_crossing, other_peaks};
 use limits::NO_LEVEL_TRIM;
 
 /// A speed and the limit that sets it.
@@ -139,14 +139,15 @@ impl Flight {
         let (mut start, mut level) = (ClimbStart::default(), None);
         let (mut powers, mut scan, mut margins) = (Vec::new(), Vec::new(), Vec::new());
         let (mut limits, mut climbs) = (Vec::new(), Vec::new());
-        // The scan's best climb so far (its index) and the climbs' start
-        // after the speed that follows it (see the best climb below).
-        let (mut best, mut after_best) = (None::<usize>, None);
+        // The climbs' start after the speed that follows each peak of the
+        // scan's climbs (a local least of `scan`, ties included), by the
+        // peak's index (see the best climb below).
+        let mut peak_starts: Vec<(usize, ClimbStart)> = Vec::new();
         // The least level power so far [W] and the run of hopeless speeds
         // (see `HOPELESS`) that ends the scan.
         let (mut least, mut hopeless) = (f64::INFINITY, 0);
         let pa = self.bird.power_available_w;
-        for (i, &v) in speeds.iter().enumerate() {
+        for &v in &speeds {
             if hopeless >= HOPELESS_RUN {
                 // Past the scan's end: no level trim and no climb.
                 powers.push(f64::INFINITY);
@@ -166,12 +167,11 @@ impl Flight {
             least = least.min(t.map_or(f64::INFINITY, |t| t.power_required));
             powers.push(t.map_or(f64::INFINITY, |t| t.power_required));
             scan.push(c.map_or(f64::INFINITY, |c| -c.rate));
-            if best.is_some_and(|k| i == k + 1) {
-                after_best = Some(start);
-            }
-            // The first least, as `solve::least` takes it.
-            if best.is_none_or(|k| scan[i] < scan[k]) {
-                best = Some(i);
+            if let Some(k) = scan.len().checked_sub(2) {
+                let before = k.checked_sub(1).map_or(f64::INFINITY, |i| scan[i]);
+                if scan[k].is_finite() && scan[k] <= before && scan[k] <= scan[k + 1] {
+                    peak_starts.push((k, start));
+                }
             }
             limits.push(c.map(|c| c.limited_by));
             climbs.extend(c.map(|c| (v, c)));
@@ -187,47 +187,65 @@ impl Flight {
             |v| power(v, &mut search_r) / v,
             MINIMISER_TOL,
         );
-        // The best climb's searches start from the scan's climbs up to the
-        // speed after its best (roots next to theirs), not from its last
-        // speed's: a corrected climb started from 200 m/s fails there, and
-        // the search on full trims that follows costs about 40 times a
-        // warm climb.
-        if let Some(s) = after_best {
-            start = s;
-        }
-        // The climbs of the scan and of the search, to take the best one's
-        // from (the searches return a speed they evaluated or a scan
-        // speed; a climb started afresh there can land on another branch).
-        let mut climb_at = |v: f64| {
-            let c = self.climb_from(v, &mut start);
-            if let Some(c) = c {
-                climbs.push((v, c));
-            }
-            c
-        };
         // The best climb is often where two limits cross (stall below,
         // power above): a kink, which fixes the speed to the search's
         // tolerance, so it is searched to the limits' 1e-10. Where the
-        // limits differ either side of the scan's best, the crossing is
+        // limits differ either side of a peak of the scan, the crossing is
         // solved for (`solve::minimise_at_crossing`); elsewhere, or where
-        // that finds no crossing minimum, Brent's minimiser searches.
-        let best_climb = best_climb_crossing(&speeds, &scan, &limits, &mut climb_at)
-            .or_else(|| {
-                let neg_climb = |v: f64| climb_at(v).map_or(f64::INFINITY, |c| -c.rate);
-                solve::minimise_on_values(&speeds, &scan, neg_climb, SPEED_TOL)
-            })
-            .and_then(|v| {
-                climbs
-                    .iter()
-                    .rev()
-                    .find(|(u, _)| *u == v)
-                    .map(|(_, c)| *c)
-                    .or_else(|| self.climb(v))
-                    .map(|c| BestClimb {
-                        rate: c.rate,
-                        speed: v,
-                    })
-            });
+        // that finds no crossing minimum, Brent's minimiser searches. It is
+        // searched around the scan's best, then around each other peak of
+        // the scan that might be better (`best_climb::other_peaks`).
+        let last_start = start;
+        let mut search = |k: usize| {
+            // The search starts from the scan's climbs up to the speed
+            // after the peak (roots next to theirs), not from its last
+            // speed's: a corrected climb started from 200 m/s fails there,
+            // and the search on full trims that follows costs about 40
+            // times a warm climb.
+            let mut start = match peak_starts.iter().find(|(i, _)| *i == k) {
+                Some(&(_, s)) => s,
+                None => last_start,
+            };
+            // The scan's speeds next to the peak, which bracket it.
+            let near = k.saturating_sub(1)..(k + 2).min(SCAN_POINTS);
+            // The climbs of the scan and of the searches, to take the best
+            // one's from (the searches return a speed they evaluated or a
+            // scan speed; a climb started afresh there can land on another
+            // branch).
+            let mut climb_at = |v: f64| {
+                let c = self.climb_from(v, &mut start);
+                if let Some(c) = c {
+                    climbs.push((v, c));
+                }
+                c
+            };
+            let (speeds, scan) = (&speeds[near.clone()], &scan[near.clone()]);
+            let v =
+                best_climb_crossing(speeds, scan, &limits[near], &mut climb_at).or_else(|| {
+                    let neg_climb = |v: f64| climb_at(v).map_or(f64::INFINITY, |c| -c.rate);
+                    solve::minimise_on_values(speeds, scan, neg_climb, SPEED_TOL)
+                })?;
+            climbs
+                .iter()
+                .rev()
+                .find(|(u, _)| *u == v)
+                .map(|(_, c)| *c)
+                .or_else(|| self.climb(v))
+                .map(|c| BestClimb {
+                    rate: c.rate,
+                    speed: v,
+                })
+        };
+        let scan_best = solve::least(&scan).map(|(k, _)| k);
+        let mut best_climb = scan_best.and_then(&mut search);
+        for (i, reach) in scan_best.map_or_else(Vec::new, |k| other_peaks(&scan, k)) {
+            if best_climb.is_some_and(|b| reach >= -b.rate) {
+                continue;
+            }
+            if let Some(c) = search(i).filter(|c| best_climb.is_none_or(|b| c.rate > b.rate)) {
+                best_climb = Some(c);
+            }
+        }
         let (mut min_speed, mut max_speed) = (None, None);
         if let Some(BestClimb {
             rate,

@@ -104,3 +104,20 @@ pub(crate) fn two_branch_bat() -> Flight {
     };
     swept_corrected_bird(BirdType::Bat, (0.073193, 0.371635, 0.0305939), s)
 }
+
+/// A 1.03 kg bat at twist ratio 0.04 in free flight with the paper's
+/// model (from a randomised sweep of realistic birds): it cannot climb,
+/// and its climb rate has two peaks, a smooth one of −0.7801 m/s at
+/// 9.45 m/s (stall-limited) and a kink of about −0.7726 m/s at 20.25 m/s
+/// where the stall limit gives way to the power limit, which the
+/// envelope's scan steps over (its speeds either side of the kink give
+/// −0.7857 and −0.9298 m/s).
+pub(crate) fn two_peaked_bat() -> Flight {
+    let s = Stroke {
+        frequency_hz: 3.631945,
+        twist_ratio: 0.037899,
+        mean_twist_gradient: 0.276386,
+        ..Default::default()
+    };
+    swept_bird(BirdType::Bat, (1.029276, 1.350001, 0.192094), s)
+}

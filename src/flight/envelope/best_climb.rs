@@ -41,6 +41,49 @@ pub(super) fn best_climb_crossing(
     solve::minimise_at_crossing(step, &known, SPEED_TOL).map(|p| p.x)
 }
 
+/// The most other peaks of the scan's climbs searched ([`other_peaks`]).
+const MAX_OTHER_PEAKS: usize = 3;
+/// How far a peak of the climbs may rise between the scan's speeds, in
+/// steps of the scan next to it ([`other_peaks`]): an assumption. Where
+/// the climb is a kink of two straight branches, the kink rises above the
+/// scan's speed before it by at most the rising branch's step (the grid's
+/// spacing is even in log v); twice that allows for curved branches.
+const PEAK_REACH: f64 = 2.0;
+
+/// The scan's other peaks where a better best climb than the one found
+/// around the scan's best `k` might lie, each as (its index, the least
+/// negated climb rate it might reach), most promising first and at most
+/// [`MAX_OTHER_PEAKS`]. A peak is a local least of `scan` (climb rates
+/// negated; ∞ where there is no climb) other than `k`; it might reach its
+/// value less [`PEAK_REACH`] times its larger step to a neighbour with a
+/// climb, or anything (−∞) where neither neighbour has one. A climb
+/// curve can have two peaks (a smooth maximum, and a kink where the
+/// stall and power limits cross), and the scan's speeds can fall on
+/// either side of the kink's peak, so that the scan's best lies at the
+/// other one.
+pub(super) fn other_peaks(scan: &[f64], k: usize) -> Vec<(usize, f64)> {
+    let n = scan.len();
+    let at = |i: Option<usize>| i.map_or(f64::INFINITY, |i| scan[i]);
+    let mut peaks: Vec<(usize, f64)> = (0..n)
+        .filter_map(|i| {
+            let (left, right) = (at(i.checked_sub(1)), at((i + 1 < n).then_some(i + 1)));
+            let s = scan[i];
+            if i == k || !s.is_finite() || s > left || s >= right {
+                return None;
+            }
+            let step = [left, right]
+                .iter()
+                .filter(|x| x.is_finite())
+                .map(|x| x - s)
+                .fold(None, |m: Option<f64>, d| Some(m.map_or(d, |m| m.max(d))));
+            Some((i, step.map_or(f64::NEG_INFINITY, |d| s - PEAK_REACH * d)))
+        })
+        .collect();
+    peaks.sort_by(|a, b| a.1.total_cmp(&b.1));
+    peaks.truncate(MAX_OTHER_PEAKS);
+    peaks
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -137,6 +180,33 @@ mod tests {
         assert!(
             best.rate >= top * (1.0 - 1e-12),
             "{best:?}: the scan's {top}"
+        );
+    }
+
+    #[test]
+    fn the_best_climb_is_searched_at_each_peak_of_the_scan() {
+        // The bat's climbs peak twice, and the scan's best is the lower
+        // peak: its speeds step over the kink of the higher one. Checked
+        // against cold climbs (`Flight::climb`) every 5 cm/s over 5 to
+        // 30 m/s: none is better than the best climb by more than the
+        // climbs' 1e-9, and the best climb holds both limits where it is
+        // (its trim's c_l and power within 1e-9 of their bounds).
+        let f = crate::flight::fixtures::two_peaked_bat();
+        let best = f.envelope().best_climb.unwrap();
+        let top = (0..=500)
+            .map(|i| 5.0 + 0.05 * i as f64)
+            .filter_map(|v| f.climb(v).map(|c| (c.rate, v)))
+            .fold((f64::MIN, 0.0), |m, x| if x.0 > m.0 { x } else { m });
+        assert!(best.rate >= top.0 - 1e-9, "{best:?}: cold {top:?}");
+        let t = f.trim(best.speed, (best.rate / best.speed).asin()).unwrap();
+        let b = f.bird();
+        assert!(
+            t.max_section_lift <= b.max_lift_coefficient * (1.0 + 1e-9),
+            "{t:?}"
+        );
+        assert!(
+            t.power_required <= b.power_available_w * (1.0 + 1e-9),
+            "{t:?}"
         );
     }
 }
