@@ -209,4 +209,30 @@ mod tests {
             "{t:?}"
         );
     }
+
+    #[test]
+    fn other_peaks_are_the_scans_other_local_leasts() {
+        // Negated climbs: the best (−2) at 2; a second peak (−1.6) at 5,
+        // its larger step 0.6 (to −1.0), so it might reach −1.6 − 2·0.6;
+        // an island (no climb either side) at 8 might reach anything; the
+        // ends and the points on a slope are no peaks.
+        let inf = f64::INFINITY;
+        let scan = [-1.0, -1.5, -2.0, -1.5, -1.2, -1.6, -1.0, inf, -0.5, inf];
+        let peaks = other_peaks(&scan, 2);
+        assert_eq!(peaks.len(), 2, "{peaks:?}");
+        assert_eq!(peaks[0], (8, f64::NEG_INFINITY));
+        assert_eq!(peaks[1].0, 5);
+        assert!(
+            (peaks[1].1 - (-1.6 - PEAK_REACH * 0.6)).abs() < 1e-12,
+            "{peaks:?}"
+        );
+        // Ten islands besides the best: at most MAX_OTHER_PEAKS of them.
+        let many: Vec<f64> = (0..20)
+            .map(|i| if i % 2 == 0 { -(i as f64) } else { inf })
+            .collect();
+        let peaks = other_peaks(&many, 18);
+        let at: Vec<usize> = peaks.iter().map(|p| p.0).collect();
+        assert_eq!(at.len(), MAX_OTHER_PEAKS, "{peaks:?}");
+        assert!(at.iter().all(|&i| i != 18 && i % 2 == 0), "{peaks:?}");
+    }
 }
