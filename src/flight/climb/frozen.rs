@@ -253,15 +253,6 @@ mod tests {
         let brent = crate::solve::minimise(rate, 5.5, 5.8, 1e-10);
         let (cold, at) = (-rate(brent), format!("{best:?}: Brent's {brent}"));
         assert!(best.rate >= cold - 1e-9 && best.rate < cold + 1e-5, "{at}");
-        let t = f.trim(best.speed, (best.rate / best.speed).asin()).unwrap();
-        let b = f.bird();
-        assert!(
-            t.power_required <= b.power_available_w * (1.0 + 1e-7),
-            "{at}"
-        );
-        assert!(
-            t.max_section_lift <= b.max_lift_coefficient * (1.0 + 1e-7),
-            "{at}"
-        );
+        crate::flight::fixtures::assert_holds_its_limits(&f, &best, 1e-7, &at);
     }
 }

@@ -198,16 +198,7 @@ mod tests {
             .filter_map(|v| f.climb(v).map(|c| (c.rate, v)))
             .fold((f64::MIN, 0.0), |m, x| if x.0 > m.0 { x } else { m });
         assert!(best.rate >= top.0 - 1e-9, "{best:?}: cold {top:?}");
-        let t = f.trim(best.speed, (best.rate / best.speed).asin()).unwrap();
-        let b = f.bird();
-        assert!(
-            t.max_section_lift <= b.max_lift_coefficient * (1.0 + 1e-9),
-            "{t:?}"
-        );
-        assert!(
-            t.power_required <= b.power_available_w * (1.0 + 1e-9),
-            "{t:?}"
-        );
+        crate::flight::fixtures::assert_holds_its_limits(&f, &best, 1e-9, "bat");
     }
 
     #[test]
