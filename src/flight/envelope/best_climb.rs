@@ -45,9 +45,10 @@ pub(super) fn best_climb_crossing(
 const MAX_OTHER_PEAKS: usize = 3;
 /// How far a peak of the climbs may rise between the scan's speeds, in
 /// steps of the scan next to it ([`other_peaks`]): an assumption. Where
-/// the climb is a kink of two straight branches, the kink rises above the
-/// scan's speed before it by at most the rising branch's step (the grid's
-/// spacing is even in log v); twice that allows for curved branches.
+/// the climb is a kink of two straight branches, the kink lies within one
+/// spacing of the scan's speed before it, and rises above it by at most
+/// about the rising branch's step (the spacing grows by 7 % a step, even
+/// in log v); twice that allows for curved branches.
 const PEAK_REACH: f64 = 2.0;
 
 /// The scan's other peaks where a better best climb than the one found
