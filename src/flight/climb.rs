@@ -500,20 +500,12 @@ mod tests {
             ..Default::default()
         };
         let f = Flight::new(bird, s, 1.225, Mode::Tethered).unwrap();
-        let (cl_max, p_max) = (f.bird.max_lift_coefficient, f.bird.power_available_w);
         let speeds: Vec<f64> = (0..41).map(|k| 5.4 - 0.01 * k as f64).collect();
         let mut limits = std::collections::BTreeSet::new();
         for (&v, c) in speeds.iter().zip(f.climbs(&speeds)) {
             let c = c.unwrap();
-            let t = f.trim(v, c.angle).unwrap();
-            assert!(
-                t.max_section_lift <= cl_max * (1.0 + 1e-9),
-                "v={v}: {c:?} {t:?}"
-            );
-            assert!(
-                t.power_required <= p_max * (1.0 + 1e-9),
-                "v={v}: {c:?} {t:?}"
-            );
+            let at = format!("v={v}: {c:?}");
+            crate::flight::fixtures::assert_holds_its_limits(&f, v, c.angle, 1e-9, &at);
             let cold = f.climb(v).unwrap();
             assert!((c.rate - cold.rate).abs() < 1e-10, "v={v}: {c:?} {cold:?}");
             let search = f.climb_general(v).unwrap();

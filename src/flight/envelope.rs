@@ -12,7 +12,7 @@ use std::cell::RefCell;
 
 mod best_climb;
 mod limits;
-use best_climb::{best_climb_crossing, other_peaks};
+use best_climb::{best_climb_crossing, is_peak, other_peaks};
 use limits::NO_LEVEL_TRIM;
 
 /// A speed and the limit that sets it.
@@ -140,8 +140,8 @@ impl Flight {
         let (mut powers, mut scan, mut margins) = (Vec::new(), Vec::new(), Vec::new());
         let (mut limits, mut climbs) = (Vec::new(), Vec::new());
         // The climbs' start after the speed that follows each peak of the
-        // scan's climbs (a local least of `scan`, ties included), by the
-        // peak's index (see the best climb below).
+        // scan's climbs (`best_climb::is_peak`), by the peak's index (see
+        // the best climb below).
         let mut peak_starts: Vec<(usize, ClimbStart)> = Vec::new();
         // The least level power so far [W] and the run of hopeless speeds
         // (see `HOPELESS`) that ends the scan.
@@ -167,11 +167,8 @@ impl Flight {
             least = least.min(t.map_or(f64::INFINITY, |t| t.power_required));
             powers.push(t.map_or(f64::INFINITY, |t| t.power_required));
             scan.push(c.map_or(f64::INFINITY, |c| -c.rate));
-            if let Some(k) = scan.len().checked_sub(2) {
-                let before = k.checked_sub(1).map_or(f64::INFINITY, |i| scan[i]);
-                if scan[k].is_finite() && scan[k] <= before && scan[k] <= scan[k + 1] {
-                    peak_starts.push((k, start));
-                }
+            if let Some(k) = scan.len().checked_sub(2).filter(|&k| is_peak(&scan, k)) {
+                peak_starts.push((k, start));
             }
             limits.push(c.map(|c| c.limited_by));
             climbs.extend(c.map(|c| (v, c)));

@@ -122,11 +122,12 @@ pub(crate) fn two_peaked_bat() -> Flight {
     swept_bird(BirdType::Bat, (1.029276, 1.350001, 0.192094), s)
 }
 
-/// Asserts that the best climb `best` of `f` holds both limits where it
-/// is: its trim's power and largest section lift within `tol` (relative)
-/// of the power available and c_l,max; `at` names the case.
-pub(crate) fn assert_holds_its_limits(f: &Flight, best: &BestClimb, tol: f64, at: &str) {
-    let t = f.trim(best.speed, (best.rate / best.speed).asin()).unwrap();
+/// Asserts that `f`'s trim at speed v [m/s] and climb angle `angle`
+/// [rad] holds both limits: its power and largest section lift within
+/// `tol` (relative) of the power available and c_l,max; `at` names the
+/// case.
+pub(crate) fn assert_holds_its_limits(f: &Flight, v: f64, angle: f64, tol: f64, at: &str) {
+    let t = f.trim(v, angle).unwrap();
     let b = f.bird();
     assert!(
         t.power_required <= b.power_available_w * (1.0 + tol),
@@ -136,4 +137,10 @@ pub(crate) fn assert_holds_its_limits(f: &Flight, best: &BestClimb, tol: f64, at
         t.max_section_lift <= b.max_lift_coefficient * (1.0 + tol),
         "{at}: {t:?}"
     );
+}
+
+/// [`assert_holds_its_limits`] at the best climb `best`.
+pub(crate) fn assert_best_climb_holds_its_limits(f: &Flight, best: &BestClimb, tol: f64, at: &str) {
+    let angle = (best.rate / best.speed).asin();
+    assert_holds_its_limits(f, best.speed, angle, tol, at);
 }

@@ -51,7 +51,10 @@ impl Flight {
         // With the response independent of the mean α0 the frozen cycle is
         // exact at every angle and one round is the answer.
         let exact = self.response_is_fixed();
-        let cold = (g_t, 1e-4 + 1e-3 * g_t.abs());
+        // The rounds' first bracket width about an angle g with no
+        // history (γ_t, or the angle a stall window moved the climb from).
+        let width_at = |g: f64| 1e-4 + 1e-3 * g.abs();
+        let cold = (g_t, width_at(g_t));
         let warm = offset.predict(v).map(|d| {
             let moved = offset.last.map_or(0.0, |(_, last)| (d - last).abs());
             // Within the angles searched: the first round freezes the
@@ -116,7 +119,7 @@ impl Flight {
             }
             None => rounds(cold.0, cold.1, false),
         };
-        let from_above = above.and_then(|a| rounds(a, 1e-4 + 1e-3 * a.abs(), false));
+        let from_above = above.and_then(|a| rounds(a, width_at(a), false));
         let (g, excesses) = match (found, from_above) {
             (Some(f), Some(a)) if a.0 > f.0 => a,
             (found, from_above) => found.or(from_above)?,
@@ -253,6 +256,6 @@ mod tests {
         let brent = crate::solve::minimise(rate, 5.5, 5.8, 1e-10);
         let (cold, at) = (-rate(brent), format!("{best:?}: Brent's {brent}"));
         assert!(best.rate >= cold - 1e-9 && best.rate < cold + 1e-5, "{at}");
-        crate::flight::fixtures::assert_holds_its_limits(&f, &best, 1e-7, &at);
+        crate::flight::fixtures::assert_best_climb_holds_its_limits(&f, &best, 1e-7, &at);
     }
 }

@@ -51,11 +51,23 @@ const MAX_OTHER_PEAKS: usize = 3;
 /// in log v); twice that allows for curved branches.
 const PEAK_REACH: f64 = 2.0;
 
+/// Whether `scan[i]` is a peak of the climbs: a local least of `scan`
+/// (climb rates negated; ∞ where there is no climb), finite and no
+/// greater than either neighbour (a missing neighbour counts as ∞).
+pub(super) fn is_peak(scan: &[f64], i: usize) -> bool {
+    let at = |j: Option<usize>| {
+        j.and_then(|j| scan.get(j))
+            .copied()
+            .unwrap_or(f64::INFINITY)
+    };
+    let s = scan[i];
+    s.is_finite() && s <= at(i.checked_sub(1)) && s <= at(Some(i + 1))
+}
+
 /// The scan's other peaks where a better best climb than the one found
 /// around the scan's best `k` might lie, each as (its index, the least
 /// negated climb rate it might reach), most promising first and at most
-/// [`MAX_OTHER_PEAKS`]. A peak is a local least of `scan` (climb rates
-/// negated; ∞ where there is no climb) other than `k`; it might reach its
+/// [`MAX_OTHER_PEAKS`]. A peak ([`is_peak`]) other than `k` might reach its
 /// value less [`PEAK_REACH`] times its larger step to a neighbour with a
 /// climb, or anything (−∞) where neither neighbour has one. A climb
 /// curve can have two peaks (a smooth maximum, and a kink where the
@@ -63,21 +75,17 @@ const PEAK_REACH: f64 = 2.0;
 /// either side of the kink's peak, so that the scan's best lies at the
 /// other one.
 pub(super) fn other_peaks(scan: &[f64], k: usize) -> Vec<(usize, f64)> {
-    let n = scan.len();
-    let at = |i: Option<usize>| i.map_or(f64::INFINITY, |i| scan[i]);
-    let mut peaks: Vec<(usize, f64)> = (0..n)
-        .filter_map(|i| {
-            let (left, right) = (at(i.checked_sub(1)), at((i + 1 < n).then_some(i + 1)));
+    let mut peaks: Vec<(usize, f64)> = (0..scan.len())
+        .filter(|&i| i != k && is_peak(scan, i))
+        .map(|i| {
             let s = scan[i];
-            if i == k || !s.is_finite() || s > left || s >= right {
-                return None;
-            }
-            let step = [left, right]
-                .iter()
+            let step = [i.checked_sub(1), Some(i + 1)]
+                .into_iter()
+                .filter_map(|j| scan.get(j?).copied())
                 .filter(|x| x.is_finite())
                 .map(|x| x - s)
                 .fold(None, |m: Option<f64>, d| Some(m.map_or(d, |m| m.max(d))));
-            Some((i, step.map_or(f64::NEG_INFINITY, |d| s - PEAK_REACH * d)))
+            (i, step.map_or(f64::NEG_INFINITY, |d| s - PEAK_REACH * d))
         })
         .collect();
     peaks.sort_by(|a, b| a.1.total_cmp(&b.1));
@@ -199,7 +207,7 @@ mod tests {
             .filter_map(|v| f.climb(v).map(|c| (c.rate, v)))
             .fold((f64::MIN, 0.0), |m, x| if x.0 > m.0 { x } else { m });
         assert!(best.rate >= top.0 - 1e-9, "{best:?}: cold {top:?}");
-        crate::flight::fixtures::assert_holds_its_limits(&f, &best, 1e-9, "bat");
+        crate::flight::fixtures::assert_best_climb_holds_its_limits(&f, &best, 1e-9, "bat");
     }
 
     #[test]
