@@ -9,6 +9,7 @@ use std::fmt::Write;
 
 mod common;
 
+use flapline::corrections::{Corrections, Model};
 use flapline::flight::{self, BirdSpec, Cost, Flight, Mode, G};
 use flapline::peers::klein_heerenbrink::KleinHeerenbrink2015;
 use flapline::peers::{self, PowerModel};
@@ -48,9 +49,16 @@ fn rows() -> Vec<Row> {
 }
 
 /// The preset with every API default (its type, κ = 0.5, sea level,
-/// tethered), at the row's mass if it gives one.
+/// tethered, the paper's model), at the row's mass if it gives one.
 fn flight_of(r: &Row) -> Flight {
     flight_with(r, None)
+}
+
+/// The same bird in the corrected model (issue #12, every correction).
+fn corrected_flight_of(r: &Row) -> Flight {
+    flight_of(r)
+        .with_model(Model::Corrected(Corrections::ALL))
+        .unwrap()
 }
 
 /// The same with another body drag coefficient (afpt's default is 0.2).
@@ -64,9 +72,15 @@ fn flight_with(r: &Row, body_drag: Option<f64>) -> Flight {
     common::default_flight(spec, f, Mode::Tethered)
 }
 
-/// flapline's prediction of the row's quantity, and its unit.
+/// flapline's prediction of the row's quantity, and its unit, in the
+/// paper's model.
 fn predict(r: &Row) -> (f64, &'static str) {
-    let f = flight_of(r);
+    predict_in(r, &flight_of(r))
+}
+
+/// flapline's prediction of the row's quantity on the flight `f` of its
+/// bird, and its unit.
+fn predict_in(r: &Row, f: &Flight) -> (f64, &'static str) {
     let env = f.envelope();
     let power = |v: f64| f.trim(v, 0.0).unwrap().power_required;
     let vmrc = || f.best_speed(Cost::ChemicalRange { wind: 0.0 }).unwrap();
@@ -165,11 +179,12 @@ fn label(q: &str, at: Option<f64>) -> String {
 
 fn table() -> String {
     let mut t = String::from(
-        "| bird | quantity | measured | flapline | flapline/measured (1: within a range) | afpt | afpt/measured | source |\n\
-         | --- | --- | ---: | ---: | ---: | ---: | ---: | --- |\n",
+        "| bird | quantity | measured | flapline | flapline/measured (1: within a range) | corrected | corrected/measured | afpt | afpt/measured | source |\n\
+         | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n",
     );
     for r in rows() {
         let (pred, unit) = predict(&r);
+        let (corrected, _) = predict_in(&r, &corrected_flight_of(&r));
         let measured = if r.lo == r.hi {
             format!("{}", r.lo)
         } else {
@@ -185,9 +200,10 @@ fn table() -> String {
         };
         writeln!(
             t,
-            "| {bird} | {} | {measured} {unit} | {pred:.3} {unit} | {:.2} | {afpt} | {afpt_ratio} | {} |",
+            "| {bird} | {} | {measured} {unit} | {pred:.3} {unit} | {:.2} | {corrected:.3} {unit} | {:.2} | {afpt} | {afpt_ratio} | {} |",
             label(&r.quantity, r.at_speed),
             ratio(&r, pred),
+            ratio(&r, corrected),
             r.source
         )
         .unwrap();
@@ -208,34 +224,46 @@ fn stored_table_is_current() {
     );
 }
 
-/// The rows of one quantity with their ratios.
+/// The rows of one quantity with their ratios, in the paper's model.
 fn ratios(q: &str) -> Vec<(String, f64)> {
+    ratios_in(q, flight_of)
+}
+
+/// The rows of one quantity with their ratios, each row's bird flown by
+/// `flight`.
+fn ratios_in(q: &str, flight: fn(&Row) -> Flight) -> Vec<(String, f64)> {
     rows()
         .into_iter()
         .filter(|r| r.quantity == q)
         .map(|r| {
-            let (pred, _) = predict(&r);
+            let (pred, _) = predict_in(&r, &flight(&r));
             (r.preset.clone(), ratio(&r, pred))
         })
         .collect()
+}
+
+/// The median of the ratios (the upper of the middle two for an even
+/// count) and how many lie within ±20 %.
+fn median_and_within(ratios: &[(String, f64)]) -> (f64, usize) {
+    let mut sorted: Vec<f64> = ratios.iter().map(|c| c.1).collect();
+    sorted.sort_by(f64::total_cmp);
+    let within = sorted.iter().filter(|&&x| (0.8..=1.2).contains(&x)).count();
+    (sorted[sorted.len() / 2], within)
 }
 
 #[test]
 fn agreement_is_as_the_readme_states() {
     // README, "Against measured birds". Each bound is the stated figure.
     let cruise = ratios("cruise_airspeed");
-    let mut sorted: Vec<f64> = cruise.iter().map(|c| c.1).collect();
-    sorted.sort_by(f64::total_cmp);
-    let median = sorted[sorted.len() / 2];
+    let (median, within) = median_and_within(&cruise);
     assert!(
         (0.95..=1.15).contains(&median),
         "median cruise ratio {median}"
     );
-    let within = sorted.iter().filter(|&&x| (0.8..=1.2).contains(&x)).count();
     assert!(
         within >= 9,
         "{within} of {} cruise speeds within ±20 %",
-        sorted.len()
+        cruise.len()
     );
     // The outliers named in the README.
     for (id, lo, hi) in [("mute_swan", 1.5, 1.65), ("common_starling", 0.6, 0.75)] {
@@ -259,4 +287,57 @@ fn agreement_is_as_the_readme_states() {
         .all(|c| (0.45..0.6).contains(&c.1)));
     // The paper's stall criterion: no slow flight.
     assert!(one("min_level_speed") > 3.5);
+}
+
+#[test]
+fn the_corrected_model_moves_the_birds_as_the_readme_states() {
+    // README, "Against measured birds", the corrected column: it moves the
+    // speeds by a few per cent and closes only a small part of the
+    // factor-two gap in drag and power. Each bound is the stated figure.
+    let (median, within) = median_and_within(&ratios_in("cruise_airspeed", corrected_flight_of));
+    assert!(
+        (1.0..=1.1).contains(&median),
+        "median cruise ratio {median}"
+    );
+    assert!(within >= 9, "{within} cruise speeds within ±20 %");
+    let one = |q: &str| (ratios(q)[0].1, ratios_in(q, corrected_flight_of)[0].1);
+    // Lift:drag and range per gram of fat: the corrected model closes about
+    // a tenth of the gap to the measured (5 to 15 %), no more.
+    for q in ["lift_to_drag", "fat_range_km_per_g"] {
+        let (paper, corrected) = one(q);
+        let closed = (paper - corrected) / (paper - 1.0);
+        assert!(
+            (0.05..0.15).contains(&closed),
+            "{q}: {closed} of the gap closed"
+        );
+    }
+    // Why: the 0.4 kg pigeon at 15 m/s trims at a larger amplitude (Φ up
+    // 10 to 15 %) and needs 4 to 9 % more power.
+    let pigeon = rows()
+        .into_iter()
+        .find(|r| r.quantity == "lift_to_drag")
+        .unwrap();
+    let paper = flight_of(&pigeon).trim(15.0, 0.0).unwrap();
+    let corrected = corrected_flight_of(&pigeon).trim(15.0, 0.0).unwrap();
+    let amplitude = corrected.flap_amplitude / paper.flap_amplitude;
+    let power = corrected.power_required / paper.power_required;
+    assert!((1.1..1.15).contains(&amplitude), "Φ ratio {amplitude}");
+    assert!((1.04..1.09).contains(&power), "power ratio {power}");
+    // The starling's chemical power: still about half (0.5 to 0.6).
+    assert!(ratios_in("chemical_power", corrected_flight_of)
+        .iter()
+        .all(|c| (0.5..0.6).contains(&c.1)));
+    // Slow flight: further from the measured 3 m/s, not nearer.
+    let (paper, corrected) = one("min_level_speed");
+    assert!(
+        corrected > paper,
+        "slowest speed ratio {corrected} against {paper}"
+    );
+    // The swan's best climb falls by about a third (to 0.6–0.75 of the
+    // paper's).
+    let (paper, corrected) = one("climb_rate");
+    assert!(
+        (0.6..0.75).contains(&(corrected / paper)),
+        "{corrected} against {paper}"
+    );
 }
