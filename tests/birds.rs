@@ -3,6 +3,7 @@
 
 mod common;
 
+use flapline::corrections::{Corrections, Model};
 use flapline::flight::{self, BirdSpec, Flight, Mode, ProfileDrag, Stroke};
 use flapline::physiology::BirdType;
 use flapline::presets::PRESETS;
@@ -21,12 +22,27 @@ fn preset_flight(id: &str, mode: Mode, root_aft_m: f64) -> Flight {
 #[test]
 fn every_preset_flies_level_over_a_range_of_speeds_with_the_defaults() {
     // Issue #8 item 7: with every default each preset must fly level over a
-    // range of speeds. "A range": the fastest level speed at least 1.2 times
-    // the slowest (the mute swan, the tightest, has 1.52).
+    // range of speeds, in either model and mode. "A range": the fastest
+    // level speed at least 1.2 times the slowest (the mute swan, the
+    // tightest, has 1.52 in the paper's model and 1.40 in the corrected
+    // one, tethered).
     for p in PRESETS {
-        let e = preset_flight(p.id, Mode::Tethered, 0.0).envelope();
-        let (lo, hi) = (e.min_speed.unwrap().value, e.max_speed.unwrap().value);
-        assert!(hi > 1.2 * lo, "{}: {lo} to {hi} m/s", p.id);
+        for mode in [Mode::Tethered, Mode::Free] {
+            let paper = preset_flight(p.id, mode, 0.0);
+            let corrected = paper
+                .with_model(Model::Corrected(Corrections::ALL))
+                .unwrap();
+            for f in [paper, corrected] {
+                let e = f.envelope();
+                let (lo, hi) = (e.min_speed.unwrap().value, e.max_speed.unwrap().value);
+                assert!(
+                    hi > 1.2 * lo,
+                    "{} ({:?}, {mode:?}): {lo} to {hi} m/s",
+                    p.id,
+                    f.model()
+                );
+            }
+        }
     }
 }
 
