@@ -372,16 +372,17 @@ fn table_discretisation_is_converged() {
 
 #[test]
 fn exact_geometry_cross_check() {
-    // Issue #12 asks for a check beyond the small-amplitude lattice: the
-    // PteraSoftware case (A = 8, Φ = 20°, ω = 0.5) is being set up
-    // elsewhere, so this uses the project's lattice in exact geometry (mesh
-    // rebuilt from the exact rotations, wake fixed in the air) on the same
-    // mesh, steps and cycles, at A = 8, Φ = 20° = 0.349 rad, ω = 0.5,
-    // ᾱ_g0 = 0.05, κ = 0 and 0.5. The corrected model must be closer to it
-    // than the paper's on mean lift and power, and within the issue's
-    // goals there (measured: paper ΔL +4.7/+5.0 %, ΔT* +7.6/+10.8 %, ΔP
-    // +11.1/+12.0 %; corrected −1.2/−0.8 %, −4.2/−0.3 %, +0.1/+0.6 % at
-    // κ = 0/0.5). Heavy: about 4 s in release.
+    // Issue #12 asks for a check beyond the small-amplitude lattice. Beside
+    // the PteraSoftware case itself (tests/vlm_pterasoftware.rs, whose
+    // body pitch is inferred), this uses the project's lattice in exact
+    // geometry (mesh rebuilt from the exact rotations, wake fixed in the
+    // air) on the table's mesh, steps and cycles, at the PteraSoftware
+    // case's A = 8, Φ = 20° = 0.349 rad, ω = 0.5, with ᾱ_g0 = 0.05 and
+    // κ = 0 and 0.5. The corrected model must be closer to it than the
+    // paper's on mean lift and power, and within the issue's goals there
+    // (measured: paper ΔL +4.7/+5.0 %, ΔT* +7.6/+10.8 %, ΔP +11.1/+12.0 %;
+    // corrected −1.2/−0.8 %, −2.1/+1.1 %, +1.7/+1.9 % at κ = 0/0.5).
+    // Heavy: about 4 s in release.
     if !heavy() {
         println!("skipped: set VLM_HEAVY=1");
         return;

@@ -8,9 +8,9 @@ use flapline::kinematics::WingState;
 use flapline::vlm::{Geometry, VlmConfig};
 
 /// Flap amplitude Φ [rad], frequency ω [-] and body pitch τ [rad].
-const PHI_DEG: f64 = 20.0;
-const OMEGA: f64 = 0.5;
-const TAU_DEG: f64 = 4.0;
+pub const PHI_DEG: f64 = 20.0;
+pub const OMEGA: f64 = 0.5;
+pub const TAU_DEG: f64 = 4.0;
 
 /// The lattice and flight condition, with the far-wake treecode's θ [-].
 pub fn config(far_wake_theta: f64) -> VlmConfig {
