@@ -1,0 +1,361 @@
+//! The envelope against brute force, on random realistic birds: every
+//! characteristic speed that `Flight::envelope` solves for is checked
+//! against cold level trims and cold climbs (`Flight::trim`,
+//! `Flight::climb`, each solved afresh) on a fine log grid of speeds over
+//! the envelope's whole scan, 0.3 to 200 m/s. The grid is independent of
+//! the envelope's own scan (96 speeds, 7.1 % apart) and of its
+//! warm-started searches.
+//!
+//! Checked, for each flight:
+//! - no speed of the grid flies level (a trim within the power available
+//!   and c_l,max) outside the speed limits;
+//! - each speed limit flies level just inside and not just outside
+//!   (1e-6 relative either side);
+//! - no grid climb is above the best climb, no grid level power below the
+//!   least-power speed's and no grid power per speed below the
+//!   longest-range speed's (1e-9 relative: the envelope solves its speeds
+//!   to 1e-8 or better, which fixes these values to about 1e-16, so a grid
+//!   point 1e-9 better is a real miss).
+//!
+//! Not counted as misses (README, "Characteristic speeds"):
+//! - a grid point in a window of trims, level flight or climbs that is
+//!   certainly narrower than the scan's step ([`in_sliver`]): the scan
+//!   can fall either side of it. The sweeps report how many;
+//! - in the corrected model, trims and climbs at flap amplitudes above
+//!   `CORRECTED_PHI`: far past the warnings' 0.3 rad its trims come as
+//!   islands and second branches that the scan does not follow.
+//!
+//! Sizes: `PAPER_BIRDS` and `CORRECTED_BIRDS`, both modes each (about 2 s).
+//! `FLAPLINE_SWEEP=n` runs n birds in each model, `FLAPLINE_SWEEP_GRID=n`
+//! sets the grid's speeds and `FLAPLINE_SWEEP_PHI` the corrected model's
+//! amplitude limit [rad], as the README's larger sweeps did.
+
+mod common;
+
+use common::Lcg;
+use flapline::corrections::{Corrections, Model};
+use flapline::flight::{
+    predicted_frequency, BestClimb, BirdSpec, Envelope, Flight, LimitedSpeed, Mode, Stroke,
+};
+use flapline::physiology::BirdType;
+
+/// Random birds flown in the paper's model, by default.
+const PAPER_BIRDS: usize = 500;
+/// Random birds flown in the corrected model, by default.
+const CORRECTED_BIRDS: usize = 50;
+/// Grid speeds over 0.3–200 m/s, log spaced (2.1 % apart at 300).
+const GRID: usize = 300;
+/// The corrected model's checks skip grid trims and climbs whose flap
+/// amplitude exceeds this [rad]: 2.5 times the warnings' 0.3 rad. Its
+/// islands of trims begin at about 1 rad (the lowest seen: Φ = 1.02 rad,
+/// a 112 g bird that cannot fly level, at c_l = 15.7; README).
+const CORRECTED_PHI: f64 = 0.75;
+/// Relative margin of the value checks ([module docs](self)).
+const VALUE_TOL: f64 = 1e-9;
+/// Relative step either side of a speed limit.
+const LIMIT_STEP: f64 = 1e-6;
+
+fn env_count(name: &str, default: usize) -> usize {
+    std::env::var(name)
+        .ok()
+        .map(|s| s.parse().expect("a count"))
+        .unwrap_or(default)
+}
+
+/// A random realistic flyer: mass 10 g to 5 kg, span and area by
+/// allometry (span 1.17·m^0.39 m, area 0.16·m^0.72 m², each times
+/// 0.8–1.25), Pennycuick's (1996) frequency times 0.8–1.25, any twist
+/// ratio up to 0.95, half with a mean twist gradient or a sweep, a mean
+/// flap angle of −0.2 to 0.3 rad, and air density 0.7–1.225 kg/m³.
+fn random_flight(g: &mut Lcg, mode: Mode) -> Option<Flight> {
+    let kind = [
+        BirdType::Passerine,
+        BirdType::Seabird,
+        BirdType::Bat,
+        BirdType::Other,
+    ][(g.unit() * 4.0) as usize];
+    let m = 10f64.powf(g.range(-2.0, 0.7));
+    let span = 1.17 * m.powf(0.39) * g.range(0.8, 1.25);
+    let area = 0.16 * m.powf(0.72) * g.range(0.8, 1.25);
+    let rho = g.range(0.7, 1.225);
+    let frequency_hz = predicted_frequency(m, span, area, rho) * g.range(0.8, 1.25);
+    let mut either = |lo: f64, hi: f64| {
+        if g.unit() < 0.5 {
+            0.0
+        } else {
+            g.range(lo, hi)
+        }
+    };
+    let stroke = Stroke {
+        frequency_hz,
+        mean_twist_gradient: either(-0.3, 0.3),
+        sweep_amplitude: either(-0.3, 0.3),
+        mean_flap_angle: either(-0.2, 0.3),
+        twist_ratio: g.range(0.0, 0.95),
+        sweep_phase: g.range(0.0, std::f64::consts::TAU),
+    };
+    let spec = BirdSpec {
+        bird_type: Some(kind),
+        ..BirdSpec::new(m, span, area)
+    };
+    let bird = spec.resolve(frequency_hz).ok()?;
+    Flight::new(bird, stroke, rho, mode).ok()
+}
+
+/// Whether `f` flies level at v [m/s]: a trim within the power available
+/// and c_l,max.
+fn flies_level(f: &Flight, v: f64) -> bool {
+    f.trim(v, 0.0).is_ok_and(|t| {
+        t.power_required <= f.bird().power_available_w
+            && t.max_section_lift <= f.bird().max_lift_coefficient
+    })
+}
+
+/// The ratio of neighbouring speeds of the envelope's own scan (96 speeds
+/// over 0.3–200 m/s, `flight::envelope`).
+fn scan_step() -> f64 {
+    (200.0f64 / 0.3).powf(1.0 / 95.0)
+}
+
+/// Whether grid point `k`, where `has[k]` holds, lies in a window of such
+/// points certainly narrower than the envelope's scan step: the grid
+/// speeds just outside the window are less than a step apart. The scan
+/// cannot see such a window (it may fall between two of its speeds), so a
+/// miss inside one is the scan's stated resolution, not a fault (README).
+fn in_sliver(speeds: &[f64], has: &[bool], k: usize) -> bool {
+    let first = (0..=k).rev().take_while(|&i| has[i]).last().unwrap_or(k);
+    let last = (k..has.len()).take_while(|&i| has[i]).last().unwrap_or(k);
+    first > 0 && last + 1 < has.len() && speeds[last + 1] / speeds[first - 1] < scan_step()
+}
+
+/// The misses of `env` on `f` against the grid `speeds` (empty if none),
+/// skipping trims above `max_phi` [rad] and windows narrower than the
+/// scan's step ([`in_sliver`]); and the number of grid points skipped as
+/// slivers.
+fn misses(f: &Flight, env: &Envelope, speeds: &[f64], max_phi: f64) -> (Vec<String>, usize) {
+    let mut out = Vec::new();
+    let b = f.bird();
+    let limits = env.min_speed.zip(env.max_speed);
+    let at = |v: Option<f64>| v.and_then(|v| f.trim(v, 0.0).ok().map(|t| (v, t.power_required)));
+    let (least, longest) = (at(env.min_power_speed), at(env.max_range_speed));
+    let trims: Vec<_> = speeds
+        .iter()
+        .map(|&v| {
+            f.trim(v, 0.0)
+                .ok()
+                .filter(|t| t.flap_amplitude.abs() <= max_phi)
+        })
+        .collect();
+    let climbs: Vec<_> = speeds
+        .iter()
+        .map(|&v| {
+            f.climb(v).filter(|c| {
+                f.trim(v, c.angle)
+                    .is_ok_and(|t| t.flap_amplitude.abs() <= max_phi)
+            })
+        })
+        .collect();
+    let level: Vec<bool> = trims
+        .iter()
+        .map(|t| {
+            t.as_ref().is_some_and(|t| {
+                t.power_required <= b.power_available_w
+                    && t.max_section_lift <= b.max_lift_coefficient
+            })
+        })
+        .collect();
+    let trimmed: Vec<bool> = trims.iter().map(Option::is_some).collect();
+    let climbing: Vec<bool> = climbs.iter().map(Option::is_some).collect();
+    let mut slivers = 0;
+    let mut sliver = |has: &[bool], k: usize| {
+        let s = in_sliver(speeds, has, k);
+        slivers += usize::from(s);
+        s
+    };
+    for (k, &v) in speeds.iter().enumerate() {
+        if let Some(t) = &trims[k] {
+            let p = t.power_required;
+            let inside = limits.is_some_and(|(lo, hi)| {
+                v >= lo.value * (1.0 - VALUE_TOL) && v <= hi.value * (1.0 + VALUE_TOL)
+            });
+            if level[k] && !inside && !sliver(&level, k) {
+                out.push(format!("flies level at {v} m/s, limits {limits:?}"));
+            }
+            let lower = least.is_none_or(|(_, e)| p < e * (1.0 - VALUE_TOL));
+            if lower && !sliver(&trimmed, k) {
+                out.push(format!("level power {p} W at {v} m/s, least {least:?}"));
+            }
+            let cheaper = longest.is_none_or(|(u, e)| p / v < e / u * (1.0 - VALUE_TOL));
+            if cheaper && !sliver(&trimmed, k) {
+                out.push(format!(
+                    "power per speed at {v} m/s, longest range {longest:?}"
+                ));
+            }
+        }
+        if let Some(c) = &climbs[k] {
+            let above = env
+                .best_climb
+                .is_none_or(|best| c.rate > best.rate + VALUE_TOL * (1.0 + best.rate.abs()));
+            if above && !sliver(&climbing, k) {
+                out.push(format!(
+                    "climbs {} m/s at {v} m/s, best {:?}",
+                    c.rate, env.best_climb
+                ));
+            }
+        }
+    }
+    for (limit, outward) in [(env.min_speed, -1.0), (env.max_speed, 1.0)] {
+        let Some(l) = limit else { continue };
+        let inside = l.value * (1.0 - outward * LIMIT_STEP);
+        let outside = l.value * (1.0 + outward * LIMIT_STEP);
+        // At the scan's ends the limit is the end itself.
+        let at_end = l.value < 0.31 || l.value > 199.0;
+        let phi_ok = f
+            .trim(inside, 0.0)
+            .is_ok_and(|t| t.flap_amplitude.abs() <= max_phi);
+        if phi_ok && (!flies_level(f, inside) || (!at_end && flies_level(f, outside))) {
+            out.push(format!("speed limit {l:?}"));
+        }
+    }
+    (out, slivers)
+}
+
+/// What a sweep found: the flights checked, the misses, and the grid
+/// points excused as slivers ([`in_sliver`]).
+struct Sweep {
+    flights: usize,
+    misses: Vec<String>,
+    slivers: usize,
+}
+
+/// Sweeps `birds` random birds in `model`, both modes, on the grid;
+/// trims above `max_phi` [rad] are not checked.
+fn sweep(seed: u64, birds: usize, model: Model, max_phi: f64) -> Sweep {
+    let n = env_count("FLAPLINE_SWEEP_GRID", GRID);
+    let speeds = grid(n);
+    let mut g = Lcg(seed);
+    let mut out = Sweep {
+        flights: 0,
+        misses: Vec::new(),
+        slivers: 0,
+    };
+    for i in 0..birds {
+        let state = g.0;
+        for mode in [Mode::Tethered, Mode::Free] {
+            // The same bird in both modes.
+            g.0 = state;
+            let Some(f) = random_flight(&mut g, mode).and_then(|f| f.with_model(model).ok()) else {
+                continue;
+            };
+            out.flights += 1;
+            let (found, slivers) = misses(&f, &f.envelope(), &speeds, max_phi);
+            out.slivers += slivers;
+            for m in found {
+                out.misses
+                    .push(format!("bird {i} ({mode:?}, {:?}): {m}", f.stroke()));
+            }
+        }
+    }
+    println!(
+        "{} flights, {} misses, {} grid points in slivers",
+        out.flights,
+        out.misses.len(),
+        out.slivers
+    );
+    out
+}
+
+/// `n` speeds over 0.3–200 m/s, log spaced.
+fn grid(n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|k| 0.3 * (200.0f64 / 0.3).powf(k as f64 / (n - 1) as f64))
+        .collect()
+}
+
+/// Sweeps and asserts that nothing was missed.
+fn assert_misses_nothing(seed: u64, birds: usize, model: Model, max_phi: f64) {
+    let s = sweep(seed, birds, model, max_phi);
+    assert!(s.flights >= birds, "{} flights of {birds} birds", s.flights);
+    assert!(
+        s.misses.is_empty(),
+        "{} misses:\n{}",
+        s.misses.len(),
+        s.misses.join("\n")
+    );
+}
+
+#[test]
+fn the_papers_envelope_misses_nothing_on_a_fine_grid() {
+    let birds = env_count("FLAPLINE_SWEEP", PAPER_BIRDS);
+    assert_misses_nothing(71, birds, Model::Paper, f64::INFINITY);
+}
+
+#[test]
+fn the_corrected_envelope_misses_nothing_below_three_quarters_of_a_radian() {
+    let birds = env_count("FLAPLINE_SWEEP", CORRECTED_BIRDS);
+    let model = Model::Corrected(Corrections::ALL);
+    let phi =
+        std::env::var("FLAPLINE_SWEEP_PHI").map_or(CORRECTED_PHI, |s| s.parse().expect("an angle"));
+    assert_misses_nothing(72, birds, model, phi);
+}
+
+#[test]
+fn the_check_finds_each_characteristic_speed_moved() {
+    // The checks above can fail: on the first random bird that flies level
+    // over a range, moving any one of the envelope's answers by a few per
+    // cent is found on the grid (the best climb by 0.05 m/s, 3 % here: its
+    // peak is a kink, so the grid's best point, up to 1 % off in speed, can
+    // be 0.01–0.02 m/s below it).
+    let speeds = grid(GRID);
+    let mut g = Lcg(71);
+    let (f, env) = std::iter::from_fn(|| Some(random_flight(&mut g, Mode::Tethered)))
+        .flatten()
+        .map(|f| {
+            let env = f.envelope();
+            (f, env)
+        })
+        .find(|(_, e)| {
+            e.min_speed
+                .zip(e.max_speed)
+                .is_some_and(|(lo, hi)| hi.value > 1.5 * lo.value)
+        })
+        .expect("a bird that flies");
+    assert!(misses(&f, &env, &speeds, f64::INFINITY).0.is_empty());
+    let scaled = |l: Option<LimitedSpeed>, k: f64| {
+        l.map(|l| LimitedSpeed {
+            value: k * l.value,
+            ..l
+        })
+    };
+    let moved = [
+        Envelope {
+            min_speed: scaled(env.min_speed, 1.05),
+            ..env
+        },
+        Envelope {
+            max_speed: scaled(env.max_speed, 0.95),
+            ..env
+        },
+        Envelope {
+            min_power_speed: env.min_power_speed.map(|v| 1.1 * v),
+            ..env
+        },
+        Envelope {
+            max_range_speed: env.max_range_speed.map(|v| 0.9 * v),
+            ..env
+        },
+        Envelope {
+            best_climb: env.best_climb.map(|b| BestClimb {
+                rate: b.rate - 0.05,
+                ..b
+            }),
+            ..env
+        },
+    ];
+    for e in moved {
+        assert!(
+            !misses(&f, &e, &speeds, f64::INFINITY).0.is_empty(),
+            "{e:?}"
+        );
+    }
+}
