@@ -11,6 +11,8 @@
 //!   and c_l,max) outside the speed limits;
 //! - each speed limit flies level just inside and not just outside
 //!   (1e-6 relative either side);
+//! - in the paper's model, the grid's warm trims and climbs (what
+//!   `flightPerformance` returns) are the cold ones ([`warm_differs`]);
 //! - no grid climb is above the best climb, no grid level power below the
 //!   least-power speed's and no grid power per speed below the
 //!   longest-range speed's (1e-9 relative: the envelope solves its speeds
@@ -52,6 +54,10 @@ const GRID: usize = 300;
 const CORRECTED_PHI: f64 = 0.75;
 /// Relative margin of the value checks ([module docs](self)).
 const VALUE_TOL: f64 = 1e-9;
+/// Relative agreement of warm and cold trims' powers and climbs' rates: the
+/// climbs are solved to 1e-11 in the flight-path angle, a rate of v·sin γ
+/// to about 2e-9 m/s at 200 m/s.
+const WARM_TOL: f64 = 1e-8;
 /// Relative step either side of a speed limit.
 const LIMIT_STEP: f64 = 1e-6;
 
@@ -220,6 +226,40 @@ fn misses(f: &Flight, env: &Envelope, speeds: &[f64], max_phi: f64) -> (Vec<Stri
     (out, slivers)
 }
 
+/// Where the grid's warm trims and climbs (`Flight::level_trims_and_climbs`,
+/// each started from the last speed's: what `flightPerformance` returns)
+/// differ from cold ones: a trim or climb found by one and not the other,
+/// or a power or climb rate more than `WARM_TOL` apart. Checked in the
+/// paper's model only: in the corrected one a warm climb can hold a
+/// thrust fold's narrow window that a cold one misses, and a warm trim can
+/// reach an island (README, "Flap amplitude"; 3 of 30 000 grid points of
+/// this file's corrected sweep, all in free flight).
+fn warm_differs(f: &Flight, speeds: &[f64]) -> Vec<String> {
+    let close = |a: f64, b: f64| (a - b).abs() <= WARM_TOL * (1.0 + b.abs());
+    let mut out = Vec::new();
+    for (&v, (warm_trim, warm_climb)) in speeds.iter().zip(f.level_trims_and_climbs(speeds)) {
+        let (cold_trim, cold_climb) = (f.trim(v, 0.0), f.climb(v));
+        let trims_agree = match (&warm_trim, &cold_trim) {
+            (Ok(a), Ok(b)) => close(a.power_required, b.power_required),
+            (Err(_), Err(_)) => true,
+            _ => false,
+        };
+        let climbs_agree = match (warm_climb, cold_climb) {
+            (Some(a), Some(b)) => close(a.rate, b.rate),
+            (None, None) => true,
+            _ => false,
+        };
+        if !trims_agree || !climbs_agree {
+            out.push(format!(
+                "at {v} m/s warm {:?} {warm_climb:?}, cold {:?} {cold_climb:?}",
+                warm_trim.map(|t| t.power_required),
+                cold_trim.map(|t| t.power_required)
+            ));
+        }
+    }
+    out
+}
+
 /// What a sweep found: the flights checked, the misses, and the grid
 /// points excused as slivers ([`in_sliver`]).
 struct Sweep {
@@ -248,7 +288,10 @@ fn sweep(seed: u64, birds: usize, model: Model, max_phi: f64) -> Sweep {
                 continue;
             };
             out.flights += 1;
-            let (found, slivers) = misses(&f, &f.envelope(), &speeds, max_phi);
+            let (mut found, slivers) = misses(&f, &f.envelope(), &speeds, max_phi);
+            if model == Model::Paper {
+                found.extend(warm_differs(&f, &speeds));
+            }
             out.slivers += slivers;
             for m in found {
                 out.misses
