@@ -307,7 +307,9 @@ impl Flight {
         let excess = |g: f64| excess_of(self.excesses(v, g, at), g0, g);
         let g_t = tethered.angle;
         // At the glide the wings do not flap, so free and tethered flight
-        // agree there: the tethered climb exists, so the glide is feasible.
+        // agree there: the tethered climb exists, so the glide is feasible
+        // (but for a sweep, which the tethered closed form does not model:
+        // see `climb_general_probing`).
         //
         // Where the tethered closed form climbs to the largest angle, or
         // needs more than the limits even in the steepest dive (its climb is
@@ -321,9 +323,19 @@ impl Flight {
             // first limits' angle, the free climb is also searched from
             // there: the body's response moves the window (a free climb
             // can relieve the stall above the tethered one's edge).
+            // Where the free glide is past a limit (a sweep's), the search
+            // is bracketed from the tethered climb's angles instead.
+            let both;
+            let probes: &[f64] = match above_window {
+                Some(w) => {
+                    both = [g_t, w];
+                    &both
+                }
+                None => std::slice::from_ref(&g_t),
+            };
             return self
                 .climb_free_frozen(v, g0, g_t, above_window, &mut start.free_offset)
-                .or_else(|| self.climb_general_at(v, at));
+                .or_else(|| self.climb_general_probing(v, at, probes));
         }
         // The corrected model: (γ, Φ) solved together from the last speed's
         // solution; where that fails, the climb that ends at the largest

@@ -122,6 +122,33 @@ pub(crate) fn two_peaked_bat() -> Flight {
     swept_bird(BirdType::Bat, (1.029276, 1.350001, 0.192094), s)
 }
 
+/// A 107 g bat at twist ratio 0.33 with a sweep of 0.27 rad, in free flight
+/// with the paper's model in air of 0.747 kg/m³ (from the randomised sweep
+/// of `tests/envelope_sweep.rs`): at 7.85–7.88 m/s its free trim just above
+/// the glide stalls (by 0.19 % of c_l,max at 7.873 m/s; the tethered glide,
+/// without the sweep, does not), and a window of climbs opens above it,
+/// up to −0.681 m/s at 7.873 m/s.
+pub(crate) fn stalled_glide_bat() -> Flight {
+    let s = Stroke {
+        frequency_hz: 7.6615718529451655,
+        twist_ratio: 0.331108989075765,
+        mean_twist_gradient: -0.23706913766167026,
+        mean_flap_angle: 0.12962096445363458,
+        sweep_amplitude: 0.2705813571089027,
+        sweep_phase: 5.6223054896189995,
+    };
+    let spec = BirdSpec {
+        bird_type: Some(BirdType::Bat),
+        ..BirdSpec::new(
+            0.10654711971695237,
+            0.5033616233471878,
+            0.038504190249350985,
+        )
+    };
+    let bird = spec.resolve(s.frequency_hz).unwrap();
+    Flight::new(bird, s, 0.7465375102386398, Mode::Free).unwrap()
+}
+
 /// Asserts that `f`'s trim at speed v [m/s] and climb angle `angle`
 /// [rad] holds both limits: its power and largest section lift within
 /// `tol` (relative) of the power available and c_l,max; `at` names the

@@ -23,12 +23,32 @@ impl Flight {
         v: f64,
         at: Option<&AtSpeed>,
     ) -> Option<Climb> {
+        self.climb_general_probing(v, at, &[])
+    }
+
+    /// [`Flight::climb_general_at`], bracketed from the first of the angles
+    /// `probes` [rad] that lies within the limits where the glide itself
+    /// does not: a window of climbs can open above a glide past a limit.
+    /// (With a sweep, which the tethered closed form does not model, the
+    /// free glide's section lift swings with the sweep and can stall where
+    /// the tethered glide does not, while a flatter descent's flapping
+    /// relieves it.) The climb is then the window's top.
+    pub(in crate::flight) fn climb_general_probing(
+        &self,
+        v: f64,
+        at: Option<&AtSpeed>,
+        probes: &[f64],
+    ) -> Option<Climb> {
         let g0 = self.glide_angle(v).unwrap_or(-GAMMA_MAX);
-        let lo = g0 + 1e-12 * (1.0 + g0.abs());
         let excess = |g: f64| self.excess(v, g0, g, at);
-        let f_lo = excess(lo);
+        let mut lo = g0 + 1e-12 * (1.0 + g0.abs());
+        let mut f_lo = excess(lo);
         if f_lo > 0.0 {
-            return None;
+            (lo, f_lo) = probes
+                .iter()
+                .filter(|&&g| g > lo && g < GAMMA_MAX)
+                .map(|&g| (g, excess(g)))
+                .find(|&(_, f)| f <= 0.0 && f != NO_TRIM_BELOW)?;
         }
         // The largest angle searched binds where a trim there is within
         // the limits. Where the sweep alone gives more thrust than even
@@ -205,6 +225,30 @@ mod tests {
     use crate::flight::fixtures::{corrected_pigeon, swept_corrected_bird};
     use crate::flight::{Flight, Mode, NoTrim, Stroke};
     use crate::physiology::BirdType;
+
+    #[test]
+    fn a_window_of_climbs_above_a_stalled_glide_is_found() {
+        // The bat's free glide stalls at 7.85–7.88 m/s and its climbs lie
+        // in a window above it. The cold climb must find the window's top:
+        // the climbs warm from the speeds either side (which find it), and
+        // a brute-force scan of the excess over the angles, agree with it.
+        let f = crate::flight::fixtures::stalled_glide_bat();
+        for v in [7.85, 7.873040107788466, 7.88] {
+            let cold = f.climb(v).expect("a climb");
+            let warm = f.climbs(&[7.80, 7.82, v])[2].expect("a warm climb");
+            assert!(
+                (cold.rate - warm.rate).abs() < 1e-9,
+                "{v}: {cold:?} {warm:?}"
+            );
+            crate::flight::fixtures::assert_holds_its_limits(&f, v, cold.angle, 1e-9, "cold");
+            // No angle above the climb, on a fine grid up to 0.2 rad, holds
+            // the limits (the window's top is the climb).
+            let g0 = f.glide_angle(v).unwrap();
+            let feasible = |g: f64| f.excess(v, g0, g, None) <= 0.0;
+            assert!((1..=400).all(|k| !feasible(cold.angle + 1e-3 * k as f64 * 0.5)));
+            assert!(!feasible(g0 + 1e-12), "{v}: the glide stalls");
+        }
+    }
 
     #[test]
     fn a_search_that_closes_in_on_a_fold_solves_for_it() {
