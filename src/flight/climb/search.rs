@@ -228,10 +228,12 @@ mod tests {
 
     #[test]
     fn a_window_of_climbs_above_a_stalled_glide_is_found() {
-        // The bat's free glide stalls at 7.85–7.88 m/s and its climbs lie
-        // in a window above it. The cold climb must find the window's top:
-        // the climbs warm from the speeds either side (which find it), and
-        // a brute-force scan of the excess over the angles, agree with it.
+        // The bat's free glide stalls at 7.85–7.88 m/s (its sweep: without
+        // it, the free glide's stall excess is the tethered one's, −10 %)
+        // and its climbs lie in a window above it. The cold climb must find
+        // the window's top: the climb warm from the speeds below (which
+        // finds it) agrees, and no angle above it on a fine grid holds
+        // the limits.
         let f = crate::flight::fixtures::stalled_glide_bat();
         for v in [7.85, 7.873040107788466, 7.88] {
             let cold = f.climb(v).expect("a climb");
@@ -241,11 +243,10 @@ mod tests {
                 "{v}: {cold:?} {warm:?}"
             );
             crate::flight::fixtures::assert_holds_its_limits(&f, v, cold.angle, 1e-9, "cold");
-            // No angle above the climb, on a fine grid up to 0.2 rad, holds
-            // the limits (the window's top is the climb).
+            // Every 5e-4 rad up to 0.2 rad above the climb.
             let g0 = f.glide_angle(v).unwrap();
             let feasible = |g: f64| f.excess(v, g0, g, None) <= 0.0;
-            assert!((1..=400).all(|k| !feasible(cold.angle + 1e-3 * k as f64 * 0.5)));
+            assert!((1..=400).all(|k| !feasible(cold.angle + 5e-4 * k as f64)));
             assert!(!feasible(g0 + 1e-12), "{v}: the glide stalls");
         }
     }
