@@ -37,7 +37,8 @@ mod common;
 use common::Lcg;
 use flapline::corrections::{Corrections, Model};
 use flapline::flight::{
-    predicted_frequency, BestClimb, BirdSpec, Envelope, Flight, LimitedSpeed, Mode, Stroke,
+    predicted_frequency, scan_grid, BestClimb, BirdSpec, Envelope, Flight, LimitedSpeed, Mode,
+    Stroke,
 };
 use flapline::physiology::BirdType;
 
@@ -45,7 +46,7 @@ use flapline::physiology::BirdType;
 const PAPER_BIRDS: usize = 500;
 /// Random birds flown in the corrected model, by default.
 const CORRECTED_BIRDS: usize = 50;
-/// Grid speeds over 0.3–200 m/s, log spaced (2.1 % apart at 300).
+/// Grid speeds over 0.3–200 m/s, log spaced (2.2 % apart at 300).
 const GRID: usize = 300;
 /// The corrected model's checks skip grid trims and climbs whose flap
 /// amplitude exceeds this [rad]: 2.5 times the warnings' 0.3 rad. Its
@@ -117,10 +118,11 @@ fn flies_level(f: &Flight, v: f64) -> bool {
     })
 }
 
-/// The ratio of neighbouring speeds of the envelope's own scan (96 speeds
-/// over 0.3–200 m/s, `flight::envelope`).
+/// The ratio of neighbouring speeds of the envelope's own scan
+/// (`flight::scan_grid`).
 fn scan_step() -> f64 {
-    (200.0f64 / 0.3).powf(1.0 / 95.0)
+    let scan = scan_grid();
+    scan[1] / scan[0]
 }
 
 /// Whether grid point `k`, where `has[k]` holds, lies in a window of such
@@ -214,8 +216,9 @@ fn misses(f: &Flight, env: &Envelope, speeds: &[f64], max_phi: f64) -> (Vec<Stri
         let Some(l) = limit else { continue };
         let inside = l.value * (1.0 - outward * LIMIT_STEP);
         let outside = l.value * (1.0 + outward * LIMIT_STEP);
-        // At the scan's ends the limit is the end itself.
-        let at_end = l.value < 0.31 || l.value > 199.0;
+        // At the grid's ends (the scan's) the limit is the end itself.
+        let at_end = l.value <= speeds[0] * (1.0 + LIMIT_STEP)
+            || l.value >= speeds[speeds.len() - 1] * (1.0 - LIMIT_STEP);
         let phi_ok = f
             .trim(inside, 0.0)
             .is_ok_and(|t| t.flap_amplitude.abs() <= max_phi);
@@ -308,10 +311,12 @@ fn sweep(seed: u64, birds: usize, model: Model, max_phi: f64) -> Sweep {
     out
 }
 
-/// `n` speeds over 0.3–200 m/s, log spaced.
+/// `n` speeds over the envelope's scan (0.3–200 m/s), log spaced.
 fn grid(n: usize) -> Vec<f64> {
+    let scan = scan_grid();
+    let (lo, hi) = (scan[0], scan[scan.len() - 1]);
     (0..n)
-        .map(|k| 0.3 * (200.0f64 / 0.3).powf(k as f64 / (n - 1) as f64))
+        .map(|k| lo * (hi / lo).powf(k as f64 / (n - 1) as f64))
         .collect()
 }
 

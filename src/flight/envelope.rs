@@ -332,8 +332,9 @@ impl Flight {
     }
 }
 
-/// The speeds scanned for the envelope [m/s].
-pub(super) fn scan_grid() -> Vec<f64> {
+/// The speeds the envelope scans before it solves for its characteristic
+/// speeds: 96, log spaced from 0.3 to 200 m/s [m/s] (7.1 % apart).
+pub fn scan_grid() -> Vec<f64> {
     let ratio = (SCAN_MAX / SCAN_MIN).powf(1.0 / (SCAN_POINTS - 1) as f64);
     (0..SCAN_POINTS)
         .map(|k| SCAN_MIN * ratio.powi(k as i32))

@@ -37,7 +37,7 @@ pub use beat::{Beat, BeatFrame, BeatLoads};
 pub use bird::*;
 pub use climb::{Climb, Limit};
 pub use economy::{Cost, Flyable};
-pub use envelope::{BestClimb, Envelope, LimitedSpeed};
+pub use envelope::{scan_grid, BestClimb, Envelope, LimitedSpeed};
 pub use range::{Range, RangePoint};
 pub use trim::{add_trim_warnings, trim_warnings, NoTrim, Trim};
 
