@@ -29,8 +29,9 @@
 //!
 //! Sizes: `PAPER_BIRDS` and `CORRECTED_BIRDS`, both modes each (about 2 s).
 //! `FLAPLINE_SWEEP=n` runs n birds in each model, `FLAPLINE_SWEEP_GRID=n`
-//! sets the grid's speeds and `FLAPLINE_SWEEP_PHI` the corrected model's
-//! amplitude limit [rad], as the README's larger sweeps did.
+//! sets the grid's speeds, `FLAPLINE_SWEEP_PHI` the corrected model's
+//! amplitude limit [rad] and `FLAPLINE_SWEEP_SEED=k` draws other birds
+//! (k = 0 the default), as the README's larger sweeps did.
 
 mod common;
 
@@ -276,7 +277,8 @@ struct Sweep {
 fn sweep(seed: u64, birds: usize, model: Model, max_phi: f64) -> Sweep {
     let n = env_count("FLAPLINE_SWEEP_GRID", GRID);
     let speeds = grid(n);
-    let mut g = Lcg(seed);
+    let shift = env_count("FLAPLINE_SWEEP_SEED", 0) as u64;
+    let mut g = Lcg(seed + 1000 * shift);
     let mut out = Sweep {
         flights: 0,
         misses: Vec::new(),
@@ -406,4 +408,47 @@ fn the_check_finds_each_characteristic_speed_moved() {
             "{e:?}"
         );
     }
+}
+
+#[test]
+fn warm_climbs_do_not_stop_on_the_glides_vertical_tangent() {
+    // A 17 g bird at twist ratio 0.002 (from this sweep, seed 1071): near
+    // 4.93 m/s its climb is stall-limited 7e-5 rad above the glide, where
+    // the stall limit has a vertical tangent (Φω grows as the root of the
+    // thrust needed). The warm climb on the 1 000-speed grid was started
+    // from a prediction below the glide, clamped to it, and Newton's step
+    // there (on a slope of 6e10) was below the tolerance: it returned the
+    // glide, −0.71239 m/s with c_l = 1.571, for −0.71204 m/s at c_l,max.
+    let spec = BirdSpec {
+        bird_type: Some(BirdType::Other),
+        ..BirdSpec::new(
+            0.01682667242006413,
+            0.22782056094411207,
+            0.00825167391931872,
+        )
+    };
+    let stroke = Stroke {
+        frequency_hz: 14.245040536941696,
+        twist_ratio: 0.002253375102241206,
+        mean_twist_gradient: -0.013066444488571027,
+        mean_flap_angle: 0.021758640583356248,
+        sweep_amplitude: -0.08117695985966492,
+        sweep_phase: 2.1604816853328357,
+    };
+    let bird = spec.resolve(stroke.frequency_hz).unwrap();
+    let f = Flight::new(bird, stroke, 1.0473449554796548, Mode::Tethered).unwrap();
+    let speeds = grid(1000);
+    let k = speeds.iter().position(|&v| v > 4.92).unwrap();
+    let warm = f.climbs(&speeds[..=k]);
+    let (v, cold) = (speeds[k], f.climb(speeds[k]).unwrap());
+    let warm = warm[k].unwrap();
+    assert!(
+        (warm.rate - cold.rate).abs() < 1e-12,
+        "{v}: {warm:?} {cold:?}"
+    );
+    let t = f.trim(v, cold.angle).unwrap();
+    assert!(
+        (t.max_section_lift / f.bird().max_lift_coefficient - 1.0).abs() < 1e-9,
+        "{t:?}"
+    );
 }

@@ -206,7 +206,14 @@ impl Flight {
                     let x = if at_glide >= 0.0 {
                         x_glide
                     } else {
-                        let x0 = track.predict(v).unwrap_or(x_glide.max(0.0));
+                        // A start predicted at or below the glide would sit
+                        // on the stall limits' vertical tangent there, where
+                        // Newton's step is below the tolerance however far
+                        // the root is: start from the cold start instead.
+                        let x0 = track
+                            .predict(v)
+                            .filter(|&x| x > x_glide)
+                            .unwrap_or(x_glide.max(0.0));
                         solve::newton(|x| g(need(x)), x_glide, x_hi, x0, ANGLE_TOL)
                     };
                     track.push(v, x);
