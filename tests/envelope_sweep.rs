@@ -19,7 +19,7 @@
 //!   to 1e-8 or better, which fixes these values to about 1e-16, so a grid
 //!   point 1e-9 better is a real miss).
 //!
-//! Not counted as misses (README, "Characteristic speeds"):
+//! Not counted as misses (README, "The envelope against brute force"):
 //! - a grid point in a window of trims, level flight or climbs that is
 //!   certainly narrower than the scan's step ([`in_sliver`]): the scan
 //!   can fall either side of it. The sweeps report how many;
