@@ -52,7 +52,8 @@ const GRID: usize = 300;
 /// The corrected model's checks skip grid trims and climbs whose flap
 /// amplitude exceeds this [rad]: 2.5 times the warnings' 0.3 rad. Its
 /// islands of trims begin at about 1 rad (the lowest seen: Φ = 1.02 rad,
-/// a 112 g bird that cannot fly level, at c_l = 15.7; README).
+/// a 112 g bird that cannot fly level, at c_l = 15.7, in a sweep of 3 000
+/// birds with the limit at 1 rad).
 const CORRECTED_PHI: f64 = 0.75;
 /// Relative margin of the value checks ([module docs](self)).
 const VALUE_TOL: f64 = 1e-9;
