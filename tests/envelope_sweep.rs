@@ -11,8 +11,9 @@
 //!   and c_l,max) outside the speed limits;
 //! - each speed limit flies level just inside and not just outside
 //!   (1e-6 relative either side);
-//! - in the paper's model, the grid's warm trims and climbs (what
-//!   `flightPerformance` returns) are the cold ones ([`warm_differs`]);
+//! - the grid's warm trims and climbs (what `flightPerformance` returns)
+//!   are the cold ones ([`warm_differs`]; in the corrected model only
+//!   where both find one, and those found by one alone are counted);
 //! - no grid climb is above the best climb, no grid level power below the
 //!   least-power speed's and no grid power per speed below the
 //!   longest-range speed's (1e-9 relative: the envelope solves its speeds
@@ -39,7 +40,7 @@ use common::Lcg;
 use flapline::corrections::{Corrections, Model};
 use flapline::flight::{
     predicted_frequency, scan_grid, BestClimb, BirdSpec, Envelope, Flight, LimitedSpeed, Mode,
-    Stroke,
+    Stroke, Trim,
 };
 use flapline::physiology::BirdType;
 
@@ -233,36 +234,43 @@ fn misses(f: &Flight, env: &Envelope, speeds: &[f64], max_phi: f64) -> (Vec<Stri
 
 /// Where the grid's warm trims and climbs (`Flight::level_trims_and_climbs`,
 /// each started from the last speed's: what `flightPerformance` returns)
-/// differ from cold ones: a trim or climb found by one and not the other,
-/// or a power or climb rate more than `WARM_TOL` apart. Checked in the
-/// paper's model only: in the corrected one a warm climb can hold a
-/// thrust fold's narrow window that a cold one misses, and a warm trim can
-/// reach an island (README, "Flap amplitude"; 3 of 30 000 grid points of
-/// this file's corrected sweep, all in free flight).
-fn warm_differs(f: &Flight, speeds: &[f64]) -> Vec<String> {
+/// differ from cold ones: a power or climb rate more than `WARM_TOL` apart,
+/// or a trim or climb found by one and not the other. In the corrected
+/// model (`one_sided`) the last are counted, not reported: there a warm
+/// climb can hold a thrust fold's narrow window that a cold one misses,
+/// and a warm trim can reach an island (README, "Flap amplitude"); and
+/// trims above `max_phi` [rad] are not compared.
+fn warm_differs(f: &Flight, speeds: &[f64], one_sided: bool, max_phi: f64) -> (Vec<String>, usize) {
     let close = |a: f64, b: f64| (a - b).abs() <= WARM_TOL * (1.0 + b.abs());
-    let mut out = Vec::new();
+    let small = |t: &Trim| t.flap_amplitude.abs() <= max_phi;
+    let (mut out, mut counted) = (Vec::new(), 0);
     for (&v, (warm_trim, warm_climb)) in speeds.iter().zip(f.level_trims_and_climbs(speeds)) {
         let (cold_trim, cold_climb) = (f.trim(v, 0.0), f.climb(v));
-        let trims_agree = match (&warm_trim, &cold_trim) {
-            (Ok(a), Ok(b)) => close(a.power_required, b.power_required),
-            (Err(_), Err(_)) => true,
-            _ => false,
+        let trims = match (&warm_trim, &cold_trim) {
+            (Ok(a), Ok(b)) if !small(a) || !small(b) => Some(true),
+            (Ok(a), Ok(b)) => Some(close(a.power_required, b.power_required)),
+            (Err(_), Err(_)) => Some(true),
+            _ => None,
         };
-        let climbs_agree = match (warm_climb, cold_climb) {
-            (Some(a), Some(b)) => close(a.rate, b.rate),
-            (None, None) => true,
-            _ => false,
+        let climbs = match (warm_climb, cold_climb) {
+            (Some(a), Some(b)) => {
+                Some(close(a.rate, b.rate) || !f.trim(v, b.angle).is_ok_and(|t| small(&t)))
+            }
+            (None, None) => Some(true),
+            _ => None,
         };
-        if !trims_agree || !climbs_agree {
+        let one_sided_here = trims.is_none() || climbs.is_none();
+        if trims == Some(false) || climbs == Some(false) || (one_sided_here && !one_sided) {
             out.push(format!(
                 "at {v} m/s warm {:?} {warm_climb:?}, cold {:?} {cold_climb:?}",
                 warm_trim.map(|t| t.power_required),
                 cold_trim.map(|t| t.power_required)
             ));
+        } else if one_sided_here {
+            counted += 1;
         }
     }
-    out
+    (out, counted)
 }
 
 /// What a sweep found: the flights checked, the misses, and the grid
@@ -271,6 +279,7 @@ struct Sweep {
     flights: usize,
     misses: Vec<String>,
     slivers: usize,
+    one_sided: usize,
 }
 
 /// Sweeps `birds` random birds in `model`, both modes, on the grid;
@@ -284,6 +293,7 @@ fn sweep(seed: u64, birds: usize, model: Model, max_phi: f64) -> Sweep {
         flights: 0,
         misses: Vec::new(),
         slivers: 0,
+        one_sided: 0,
     };
     for i in 0..birds {
         let state = g.0;
@@ -295,9 +305,10 @@ fn sweep(seed: u64, birds: usize, model: Model, max_phi: f64) -> Sweep {
             };
             out.flights += 1;
             let (mut found, slivers) = misses(&f, &f.envelope(), &speeds, max_phi);
-            if model == Model::Paper {
-                found.extend(warm_differs(&f, &speeds));
-            }
+            let one_sided = model != Model::Paper;
+            let (differ, counted) = warm_differs(&f, &speeds, one_sided, max_phi);
+            found.extend(differ);
+            out.one_sided += counted;
             out.slivers += slivers;
             for m in found {
                 out.misses
@@ -306,10 +317,11 @@ fn sweep(seed: u64, birds: usize, model: Model, max_phi: f64) -> Sweep {
         }
     }
     println!(
-        "{} flights, {} misses, {} grid points in slivers",
+        "{} flights, {} misses, {} grid points in slivers, {} found warm or cold only",
         out.flights,
         out.misses.len(),
-        out.slivers
+        out.slivers,
+        out.one_sided
     );
     out
 }
