@@ -28,7 +28,7 @@
 //!   `CORRECTED_PHI`: far past the warnings' 0.3 rad its trims come as
 //!   islands and second branches that the scan does not follow.
 //!
-//! Sizes: `PAPER_BIRDS` and `CORRECTED_BIRDS`, both modes each (about 2 s).
+//! Sizes: `PAPER_BIRDS` and `CORRECTED_BIRDS`, both modes each (about 3 s).
 //! `FLAPLINE_SWEEP=n` runs n birds in each model, `FLAPLINE_SWEEP_GRID=n`
 //! sets the grid's speeds, `FLAPLINE_SWEEP_PHI` the corrected model's
 //! amplitude limit [rad] and `FLAPLINE_SWEEP_SEED=k` draws other birds
