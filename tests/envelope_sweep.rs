@@ -28,7 +28,7 @@
 //!   `CORRECTED_PHI`: far past the warnings' 0.3 rad its trims come as
 //!   islands and second branches that the scan does not follow.
 //!
-//! Sizes: `PAPER_BIRDS` and `CORRECTED_BIRDS`, both modes each (about 3 s).
+//! Sizes: `PAPER_BIRDS` and `CORRECTED_BIRDS`, both modes each (about 2 s).
 //! `FLAPLINE_SWEEP=n` runs n birds in each model, `FLAPLINE_SWEEP_GRID=n`
 //! sets the grid's speeds, `FLAPLINE_SWEEP_PHI` the corrected model's
 //! amplitude limit [rad] and `FLAPLINE_SWEEP_SEED=k` draws other birds
@@ -39,8 +39,8 @@ mod common;
 use common::Lcg;
 use flapline::corrections::{Corrections, Model};
 use flapline::flight::{
-    predicted_frequency, scan_grid, BestClimb, BirdSpec, Envelope, Flight, LimitedSpeed, Mode,
-    Stroke, Trim,
+    predicted_frequency, scan_grid, BestClimb, BirdSpec, Climb, Envelope, Flight, LimitedSpeed,
+    Mode, NoTrim, Stroke, Trim,
 };
 use flapline::physiology::BirdType;
 
@@ -112,13 +112,27 @@ fn random_flight(g: &mut Lcg, mode: Mode) -> Option<Flight> {
     Flight::new(bird, stroke, rho, mode).ok()
 }
 
-/// Whether `f` flies level at v [m/s]: a trim within the power available
-/// and c_l,max.
+/// Whether the trim `t` of `f` holds its limits: the power available and
+/// c_l,max.
+fn within_limits(f: &Flight, t: &Trim) -> bool {
+    t.power_required <= f.bird().power_available_w
+        && t.max_section_lift <= f.bird().max_lift_coefficient
+}
+
+/// Whether `f` flies level at v [m/s]: a trim within its limits.
 fn flies_level(f: &Flight, v: f64) -> bool {
-    f.trim(v, 0.0).is_ok_and(|t| {
-        t.power_required <= f.bird().power_available_w
-            && t.max_section_lift <= f.bird().max_lift_coefficient
-    })
+    f.trim(v, 0.0).is_ok_and(|t| within_limits(f, &t))
+}
+
+/// A grid point's cold level trim and climb, each solved afresh.
+type Cold = (Result<Trim, NoTrim>, Option<Climb>);
+
+/// The cold level trims and climbs of `f` at `speeds` [m/s].
+fn cold_grid(f: &Flight, speeds: &[f64]) -> Vec<Cold> {
+    speeds
+        .iter()
+        .map(|&v| (f.trim(v, 0.0), f.climb(v)))
+        .collect()
 }
 
 /// The ratio of neighbouring speeds of the envelope's own scan
@@ -139,41 +153,38 @@ fn in_sliver(speeds: &[f64], has: &[bool], k: usize) -> bool {
     first > 0 && last + 1 < has.len() && speeds[last + 1] / speeds[first - 1] < scan_step()
 }
 
-/// The misses of `env` on `f` against the grid `speeds` (empty if none),
-/// skipping trims above `max_phi` [rad] and windows narrower than the
-/// scan's step ([`in_sliver`]); and the number of grid points skipped as
-/// slivers.
-fn misses(f: &Flight, env: &Envelope, speeds: &[f64], max_phi: f64) -> (Vec<String>, usize) {
+/// The misses of `env` on `f` against the grid `speeds` and its cold
+/// trims and climbs `cold` (empty if none), skipping trims above `max_phi`
+/// [rad] and windows narrower than the scan's step ([`in_sliver`]); and
+/// the number of grid points skipped as slivers.
+fn misses(
+    f: &Flight,
+    env: &Envelope,
+    speeds: &[f64],
+    cold: &[Cold],
+    max_phi: f64,
+) -> (Vec<String>, usize) {
     let mut out = Vec::new();
-    let b = f.bird();
     let limits = env.min_speed.zip(env.max_speed);
     let at = |v: Option<f64>| v.and_then(|v| f.trim(v, 0.0).ok().map(|t| (v, t.power_required)));
     let (least, longest) = (at(env.min_power_speed), at(env.max_range_speed));
-    let trims: Vec<_> = speeds
+    let small = |t: &Trim| t.flap_amplitude.abs() <= max_phi;
+    let trims: Vec<Option<&Trim>> = cold
         .iter()
-        .map(|&v| {
-            f.trim(v, 0.0)
-                .ok()
-                .filter(|t| t.flap_amplitude.abs() <= max_phi)
-        })
+        .map(|(t, _)| t.as_ref().ok().filter(|t| small(t)))
         .collect();
-    let climbs: Vec<_> = speeds
+    // A climb's amplitude is known only from its trim: solved only where
+    // the amplitude is limited.
+    let climbs: Vec<Option<Climb>> = speeds
         .iter()
-        .map(|&v| {
-            f.climb(v).filter(|c| {
-                f.trim(v, c.angle)
-                    .is_ok_and(|t| t.flap_amplitude.abs() <= max_phi)
-            })
+        .zip(cold)
+        .map(|(&v, (_, c))| {
+            c.filter(|c| max_phi.is_infinite() || f.trim(v, c.angle).is_ok_and(|t| small(&t)))
         })
         .collect();
     let level: Vec<bool> = trims
         .iter()
-        .map(|t| {
-            t.as_ref().is_some_and(|t| {
-                t.power_required <= b.power_available_w
-                    && t.max_section_lift <= b.max_lift_coefficient
-            })
-        })
+        .map(|t| t.is_some_and(|t| within_limits(f, t)))
         .collect();
     let trimmed: Vec<bool> = trims.iter().map(Option::is_some).collect();
     let climbing: Vec<bool> = climbs.iter().map(Option::is_some).collect();
@@ -184,7 +195,7 @@ fn misses(f: &Flight, env: &Envelope, speeds: &[f64], max_phi: f64) -> (Vec<Stri
         s
     };
     for (k, &v) in speeds.iter().enumerate() {
-        if let Some(t) = &trims[k] {
+        if let Some(t) = trims[k] {
             let p = t.power_required;
             let inside = limits.is_some_and(|(lo, hi)| {
                 v >= lo.value * (1.0 - VALUE_TOL) && v <= hi.value * (1.0 + VALUE_TOL)
@@ -240,12 +251,21 @@ fn misses(f: &Flight, env: &Envelope, speeds: &[f64], max_phi: f64) -> (Vec<Stri
 /// climb can hold a thrust fold's narrow window that a cold one misses,
 /// and a warm trim can reach an island (README, "Flap amplitude"); and
 /// trims above `max_phi` [rad] are not compared.
-fn warm_differs(f: &Flight, speeds: &[f64], one_sided: bool, max_phi: f64) -> (Vec<String>, usize) {
+fn warm_differs(
+    f: &Flight,
+    speeds: &[f64],
+    cold: &[Cold],
+    one_sided: bool,
+    max_phi: f64,
+) -> (Vec<String>, usize) {
     let close = |a: f64, b: f64| (a - b).abs() <= WARM_TOL * (1.0 + b.abs());
     let small = |t: &Trim| t.flap_amplitude.abs() <= max_phi;
     let (mut out, mut counted) = (Vec::new(), 0);
-    for (&v, (warm_trim, warm_climb)) in speeds.iter().zip(f.level_trims_and_climbs(speeds)) {
-        let (cold_trim, cold_climb) = (f.trim(v, 0.0), f.climb(v));
+    let warm = f.level_trims_and_climbs(speeds);
+    for ((&v, (warm_trim, warm_climb)), (cold_trim, cold_climb)) in
+        speeds.iter().zip(warm).zip(cold)
+    {
+        let cold_climb = *cold_climb;
         let trims = match (&warm_trim, &cold_trim) {
             (Ok(a), Ok(b)) if !small(a) || !small(b) => Some(true),
             (Ok(a), Ok(b)) => Some(close(a.power_required, b.power_required)),
@@ -304,9 +324,10 @@ fn sweep(seed: u64, birds: usize, model: Model, max_phi: f64) -> Sweep {
                 continue;
             };
             out.flights += 1;
-            let (mut found, slivers) = misses(&f, &f.envelope(), &speeds, max_phi);
+            let cold = cold_grid(&f, &speeds);
+            let (mut found, slivers) = misses(&f, &f.envelope(), &speeds, &cold, max_phi);
             let one_sided = model != Model::Paper;
-            let (differ, counted) = warm_differs(&f, &speeds, one_sided, max_phi);
+            let (differ, counted) = warm_differs(&f, &speeds, &cold, one_sided, max_phi);
             found.extend(differ);
             out.one_sided += counted;
             out.slivers += slivers;
@@ -383,7 +404,8 @@ fn the_check_finds_each_characteristic_speed_moved() {
                 .is_some_and(|(lo, hi)| hi.value > 1.5 * lo.value)
         })
         .expect("a bird that flies");
-    assert!(misses(&f, &env, &speeds, f64::INFINITY).0.is_empty());
+    let cold = cold_grid(&f, &speeds);
+    assert!(misses(&f, &env, &speeds, &cold, f64::INFINITY).0.is_empty());
     let scaled = |l: Option<LimitedSpeed>, k: f64| {
         l.map(|l| LimitedSpeed {
             value: k * l.value,
@@ -417,7 +439,7 @@ fn the_check_finds_each_characteristic_speed_moved() {
     ];
     for e in moved {
         assert!(
-            !misses(&f, &e, &speeds, f64::INFINITY).0.is_empty(),
+            !misses(&f, &e, &speeds, &cold, f64::INFINITY).0.is_empty(),
             "{e:?}"
         );
     }
