@@ -32,17 +32,23 @@ pub(crate) fn corrected_pigeon(kappa: f64, mode: Mode) -> Flight {
 /// A bird of the randomised sweep of realistic birds: of type `kind`,
 /// `(mass [kg], span [m], area [m²])` with the physiology's defaults,
 /// flying `stroke` in free flight at sea level in the paper's model.
-pub(crate) fn swept_bird(
+pub(crate) fn swept_bird(kind: BirdType, bird: (f64, f64, f64), stroke: Stroke) -> Flight {
+    swept_bird_in(kind, bird, stroke, 1.225)
+}
+
+/// [`swept_bird`] in air of density `rho` [kg/m³].
+pub(crate) fn swept_bird_in(
     kind: BirdType,
     (mass, span, area): (f64, f64, f64),
     stroke: Stroke,
+    rho: f64,
 ) -> Flight {
     let spec = BirdSpec {
         bird_type: Some(kind),
         ..BirdSpec::new(mass, span, area)
     };
     let bird = spec.resolve(stroke.frequency_hz).unwrap();
-    Flight::new(bird, stroke, 1.225, Mode::Free).unwrap()
+    Flight::new(bird, stroke, rho, Mode::Free).unwrap()
 }
 
 /// [`swept_bird`] with the corrected model.
@@ -137,16 +143,12 @@ pub(crate) fn stalled_glide_bat() -> Flight {
         sweep_amplitude: 0.2705813571089027,
         sweep_phase: 5.6223054896189995,
     };
-    let spec = BirdSpec {
-        bird_type: Some(BirdType::Bat),
-        ..BirdSpec::new(
-            0.10654711971695237,
-            0.5033616233471878,
-            0.038504190249350985,
-        )
-    };
-    let bird = spec.resolve(s.frequency_hz).unwrap();
-    Flight::new(bird, s, 0.7465375102386398, Mode::Free).unwrap()
+    let bird = (
+        0.10654711971695237,
+        0.5033616233471878,
+        0.038504190249350985,
+    );
+    swept_bird_in(BirdType::Bat, bird, s, 0.7465375102386398)
 }
 
 /// Asserts that `f`'s trim at speed v [m/s] and climb angle `angle`
