@@ -17,7 +17,9 @@
 //! general search's excess (the same trims, the same limits) to the solver
 //! tolerance; `tests` checks it against that search. Where the solve does
 //! not converge, or the other limit binds first and its solve fails too,
-//! the caller falls back to the general search.
+//! the caller falls back to the general search. So it does where the
+//! solve lands on the bottom of a window of climbs (the limit falling as
+//! γ grows, above a glide past the limit), whose top is the climb.
 //!
 //! Where the thrust needed is more than ⟨T⟩(Φ) reaches (at a twist ratio
 //! near 1 the corrected thrust turns over with Φ), the climb ends at the
@@ -334,9 +336,9 @@ impl<'a> AtSpeed<'a> {
         }
     }
 
-    /// The climb from `x` with the limit `first` tried first, or None (the
-    /// caller then searches). Updates `start`.
-    fn climb(&self, x: Point, first: Limit, start: &mut CorrectedStart) -> Option<Climb> {
+    /// The climb from `x` with the limit `first` tried first, or what
+    /// else was found (the caller then searches). Updates `start`.
+    fn climb(&self, x: Point, first: Limit, start: &mut CorrectedStart) -> Found {
         let other = |l: Limit| {
             if l == Limit::Stall {
                 Limit::Power
@@ -346,14 +348,19 @@ impl<'a> AtSpeed<'a> {
         };
         let (mut limit, mut x, mut jac) = (first, x, start.jacobian);
         for _ in 0..2 {
-            let (sol, s, j) = self.solve(limit, x, jac)?;
+            let Some((sol, s, j)) = self.solve(limit, x, jac) else {
+                return Found::Nothing;
+            };
             // The trim's root is where the thrust rises with Φ (the
             // smallest amplitude that gives the thrust; past the largest
             // thrust a second root falls back): checked by a difference.
             self.guess.set(sol.a);
-            let below = self.state(sol.g, sol.phi * (1.0 - FD_STEP))?;
+            let dphi = sol.phi * FD_STEP;
+            let Some(below) = self.state(sol.g, sol.phi - dphi) else {
+                return Found::Nothing;
+            };
             if below.thrust >= s.thrust {
-                return None;
+                return Found::Nothing;
             }
             // The other limit must not be exceeded there (else it binds at
             // a smaller angle), and the trim must exist there by its own
@@ -361,7 +368,12 @@ impl<'a> AtSpeed<'a> {
             // e.g. below the glide, where no flapping is needed).
             if s.limit(other(limit)) <= 0.0 {
                 if !self.has_first_estimate(sol.g) {
-                    return None;
+                    return Found::Nothing;
+                }
+                match self.rises(limit, sol, &s, &below) {
+                    Some(true) => {}
+                    Some(false) => return Found::WindowBottom(sol.g),
+                    None => return Found::Nothing,
                 }
                 start.limits.push(self.v, sol);
                 start.jacobian = Some(j);
@@ -372,7 +384,7 @@ impl<'a> AtSpeed<'a> {
                 } else {
                     Limit::Stall
                 };
-                return Some(Climb {
+                return Found::Climb(Climb {
                     rate: self.v * sol.g.sin(),
                     angle: sol.g,
                     limited_by,
@@ -380,22 +392,50 @@ impl<'a> AtSpeed<'a> {
             }
             (limit, x, jac) = (other(limit), sol, None);
         }
-        None
+        Found::Nothing
     }
+
+    /// Whether `limit` rises with γ along the trims at the solution `sol`
+    /// (state `s`; `below`, the state at Φ·(1 − FD_STEP), where the thrust
+    /// is less): the climb is where the limit comes to bind as γ grows.
+    /// Where it falls instead (a glide past the limit, with a window of
+    /// climbs above it: a sweep's, see `Flight::climb_general_probing`),
+    /// the root is the window's bottom. Along the trims dΦ/dγ = −T_γ/T_Φ,
+    /// so the limit's rate is L_γ − L_Φ·T_γ/T_Φ, by differences (one more
+    /// state, a step in γ at Φ); its sign is that of L_γ·T_Φ − L_Φ·T_γ, as
+    /// T_Φ > 0. None where the state fails.
+    fn rises(&self, limit: Limit, sol: Point, s: &State, below: &State) -> Option<bool> {
+        let h = FD_STEP * sol.g.abs().max(1e-2);
+        let ahead = self.state(sol.g + h, sol.phi)?;
+        let (l_g, t_g) = (ahead.limit(limit) - s.limit(limit), ahead.thrust - s.thrust);
+        let (l_phi, t_phi) = (s.limit(limit) - below.limit(limit), s.thrust - below.thrust);
+        Some(l_g * t_phi - l_phi * t_g >= 0.0)
+    }
+}
+
+/// What [`AtSpeed::climb`] found.
+pub(in crate::flight) enum Found {
+    /// The climb.
+    Climb(Climb),
+    /// A root where the limit falls as γ grows: the bottom of a window of
+    /// climbs ([`AtSpeed::rises`]), not the climb; its angle [rad].
+    WindowBottom(f64),
+    /// No solution.
+    Nothing,
 }
 
 impl Flight {
     /// The corrected model's climb at speed v by [`AtSpeed::climb`], from
     /// the last solution along a grid or from the quasi-steady tethered
-    /// climb (angle γ_t [rad], limit `limit_t`) at the first speed; None
-    /// where that fails.
+    /// climb (angle γ_t [rad], limit `limit_t`) at the first speed; what
+    /// else it found where that fails.
     pub(super) fn climb_corrected(
         &self,
         at: &AtSpeed,
         g_t: f64,
         limit_t: Limit,
         start: &mut CorrectedStart,
-    ) -> Option<Climb> {
+    ) -> Found {
         let v = at.v;
         let (x, first) = match (start.limits.predict(v), start.limit) {
             (Some(x), Some(l)) => (x, l),
@@ -418,7 +458,7 @@ impl Flight {
             }
         };
         let c = at.climb(x, first, start);
-        if c.is_none() {
+        if !matches!(c, Found::Climb(_)) {
             *start = CorrectedStart {
                 folds: start.folds,
                 ..Default::default()
@@ -429,96 +469,4 @@ impl Flight {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::super::fixtures::corrected_pigeon;
-    use super::*;
-
-    /// The pigeon in the corrected model, in both modes and at twist
-    /// ratios 0, 0.5 and 0.9.
-    pub(super) fn corrected_pigeons() -> Vec<(Mode, f64, Flight)> {
-        let mut out = vec![];
-        for mode in [Mode::Tethered, Mode::Free] {
-            for kappa in [0.0, 0.5, 0.9] {
-                let f = corrected_pigeon(kappa, mode);
-                out.push((mode, kappa, f));
-            }
-        }
-        out
-    }
-
-    #[test]
-    fn corrected_climbs_are_where_the_full_trims_reach_a_limit() {
-        // Along a grid (each solve from the last one's solution), the climb
-        // angle must be where the full trims' excess over the limits
-        // (`Flight::excesses`, each trim solved on its own) changes sign,
-        // with the limit that binds there. The Broyden steps end below
-        // 1e-12 rad and the trims' Φ below 1e-13, so the excess, of slope
-        // O(1) per radian, is checked 1e-9 rad either side, also where the
-        // climb ends at the largest thrust (the amplitude limit, a jump to
-        // no trim: a fold, where the trims find the last narrow window of
-        // thrust by its maximum, and the climbs along the grid are solved
-        // at the fold itself). The grid crosses the speeds where the limit
-        // changes.
-        for (mode, kappa, f) in corrected_pigeons() {
-            // From 6 m/s: below, the wing needs C_L > 2.7 and ω > 2,
-            // far outside the model, and the free trims' quadratic fit
-            // fails erratically from one angle to the next.
-            let speeds: Vec<f64> = (0..60).map(|k| 6.0 + 0.4 * k as f64).collect();
-            let mut limits = std::collections::BTreeSet::new();
-            for (&v, c) in speeds.iter().zip(&f.climbs(&speeds)) {
-                let Some(c) = c else { continue };
-                limits.insert(c.limited_by.name());
-                if c.limited_by == Limit::Angle {
-                    continue;
-                }
-                let d = 1e-9;
-                // No trim is feasible below the glide (no flapping
-                // needed) and infeasible otherwise (`climb::excess_of`).
-                let excess = |g: f64| match f.excesses(v, g, None) {
-                    Ok((p, s)) => p.max(s),
-                    Err(
-                        crate::flight::NoTrim::SteeperThanGlide
-                        | crate::flight::NoTrim::SweepThrust,
-                    ) => -1.0,
-                    Err(_) => f64::INFINITY,
-                };
-                let (below, above) = (excess(c.angle - d), excess(c.angle + d));
-                // Past the largest thrust a trim may find a root on a
-                // later branch of ⟨T⟩(Φ) (at κ = 0.9 the corrected
-                // thrust turns over near Φ = 0.3 and the trims jump to
-                // Φ ≈ 0.96, where it falls: far outside the goal
-                // region's Φ ≤ 0.35), so above the amplitude limit only
-                // the trim below is checked.
-                let above_ok = above > 0.0 || c.limited_by == Limit::Amplitude;
-                assert!(
-                    below <= 0.0 && above_ok,
-                    "{mode:?} κ={kappa} v={v}: {c:?}, excess {below} to {above}"
-                );
-                assert_eq!(f.classify(v, c.angle, None).limited_by, c.limited_by);
-            }
-            assert!(limits.len() >= 2, "{mode:?} κ={kappa}: only {limits:?}");
-        }
-    }
-
-    #[test]
-    fn a_clearly_stalled_closed_form_glide_means_no_corrected_climb() {
-        // Where the closed form's glide stalls by more than the margin, the
-        // corrected model's search on full trims finds no climb either (at
-        // the slow end of the speeds, where the shortcut is taken).
-        let mut checked = 0;
-        for (mode, kappa, f) in corrected_pigeons() {
-            for k in 0..30 {
-                let v = 2.0 + 0.2 * k as f64;
-                let stalled = f.glide_angle(v).is_some_and(|g| {
-                    f.glide_stall_excess(v, g) > super::super::climb::GLIDE_STALL_MARGIN
-                });
-                if stalled {
-                    checked += 1;
-                    assert_eq!(f.climb_general(v), None, "{mode:?} κ={kappa} v={v}");
-                    assert_eq!(f.climb(v), None, "{mode:?} κ={kappa} v={v}");
-                }
-            }
-        }
-        assert!(checked >= 30, "{checked}");
-    }
-}
+mod tests;

@@ -151,6 +151,51 @@ pub(crate) fn stalled_glide_bat() -> Flight {
     swept_bird_in(BirdType::Bat, bird, s, 0.7465375102386398)
 }
 
+/// A 4.30 kg bat at twist ratio 0.22 with a sweep of −0.16 rad, in free
+/// flight with the corrected model in air of 0.763 kg/m³ (from the
+/// randomised sweep of `tests/envelope_sweep.rs`): at 15.70 m/s its trims
+/// just above the glide stall, hold c_l,max from −0.0870 to −0.0761 rad,
+/// and stall again above; at 16.05 m/s the window is −0.0880 to
+/// −0.0610 rad.
+pub(crate) fn windowed_glide_bat() -> Flight {
+    use crate::corrections::{Corrections, Model};
+    let s = Stroke {
+        frequency_hz: 3.699206148315909,
+        twist_ratio: 0.2195040978498703,
+        mean_twist_gradient: -0.29272864883456184,
+        mean_flap_angle: -0.011091350725088045,
+        sweep_amplitude: -0.16267429239178455,
+        sweep_phase: 2.068911878542841,
+    };
+    let bird = (4.297410567990578, 1.9340601169476885, 0.39338894833636806);
+    swept_bird_in(BirdType::Bat, bird, s, 0.7626089790320734)
+        .with_model(Model::Corrected(Corrections::ALL))
+        .unwrap()
+}
+
+/// A 2.30 kg bird with a sweep of −0.18 rad and a mean flap angle of
+/// 0.24 rad, in free flight with the corrected model in air of
+/// 1.037 kg/m³ (from the randomised sweep of `tests/envelope_sweep.rs`): at
+/// 82 m/s its sweep alone, in a glide at −1.1005 rad, needs more than the
+/// power available, and flapping brings the power down until −1.1004 rad;
+/// the power then binds again at −0.7772 rad. Its corrected glide is
+/// 0.63 rad steeper than the closed form's.
+pub(crate) fn power_window_diver() -> Flight {
+    use crate::corrections::{Corrections, Model};
+    let s = Stroke {
+        frequency_hz: 2.7225810434156443,
+        twist_ratio: 0.03584907488485748,
+        mean_twist_gradient: 0.13223311167646312,
+        mean_flap_angle: 0.24252510383149162,
+        sweep_amplitude: -0.17594283123486415,
+        sweep_phase: 5.3707988475376895,
+    };
+    let bird = (2.304592175284588, 1.9992479600549817, 0.33361389573162453);
+    swept_bird_in(BirdType::Other, bird, s, 1.0365308940503726)
+        .with_model(Model::Corrected(Corrections::ALL))
+        .unwrap()
+}
+
 /// Asserts that `f`'s trim at speed v [m/s] and climb angle `angle`
 /// [rad] holds both limits: its power and largest section lift within
 /// `tol` (relative) of the power available and c_l,max; `at` names the

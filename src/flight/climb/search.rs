@@ -32,7 +32,8 @@ impl Flight {
     /// (With a sweep, which the tethered closed form does not model, the
     /// free glide's section lift swings with the sweep and can stall where
     /// the tethered glide does not, while a flatter descent's flapping
-    /// relieves it.) The climb is then the window's top.
+    /// relieves it.) The climb is then the window's top. A probe may lie
+    /// below the closed form's glide: the corrected glide can be steeper.
     pub(in crate::flight) fn climb_general_probing(
         &self,
         v: f64,
@@ -46,7 +47,7 @@ impl Flight {
         if f_lo > 0.0 {
             (lo, f_lo) = probes
                 .iter()
-                .filter(|&&g| g > lo && g < GAMMA_MAX)
+                .filter(|&&g| g.abs() < GAMMA_MAX)
                 .map(|&g| (g, excess(g)))
                 .find(|&(_, f)| f <= 0.0 && f != NO_TRIM_BELOW)?;
         }

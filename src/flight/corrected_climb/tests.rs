@@ -1,0 +1,141 @@
+//! Tests of the corrected climbs against the search on full trims.
+
+use super::super::fixtures::corrected_pigeon;
+use super::*;
+
+/// The pigeon in the corrected model, in both modes and at twist
+/// ratios 0, 0.5 and 0.9.
+pub(super) fn corrected_pigeons() -> Vec<(Mode, f64, Flight)> {
+    let mut out = vec![];
+    for mode in [Mode::Tethered, Mode::Free] {
+        for kappa in [0.0, 0.5, 0.9] {
+            let f = corrected_pigeon(kappa, mode);
+            out.push((mode, kappa, f));
+        }
+    }
+    out
+}
+
+#[test]
+fn corrected_climbs_are_where_the_full_trims_reach_a_limit() {
+    // Along a grid (each solve from the last one's solution), the climb
+    // angle must be where the full trims' excess over the limits
+    // (`Flight::excesses`, each trim solved on its own) changes sign,
+    // with the limit that binds there. The Broyden steps end below
+    // 1e-12 rad and the trims' Φ below 1e-13, so the excess, of slope
+    // O(1) per radian, is checked 1e-9 rad either side, also where the
+    // climb ends at the largest thrust (the amplitude limit, a jump to
+    // no trim: a fold, where the trims find the last narrow window of
+    // thrust by its maximum, and the climbs along the grid are solved
+    // at the fold itself). The grid crosses the speeds where the limit
+    // changes.
+    for (mode, kappa, f) in corrected_pigeons() {
+        // From 6 m/s: below, the wing needs C_L > 2.7 and ω > 2,
+        // far outside the model, and the free trims' quadratic fit
+        // fails erratically from one angle to the next.
+        let speeds: Vec<f64> = (0..60).map(|k| 6.0 + 0.4 * k as f64).collect();
+        let mut limits = std::collections::BTreeSet::new();
+        for (&v, c) in speeds.iter().zip(&f.climbs(&speeds)) {
+            let Some(c) = c else { continue };
+            limits.insert(c.limited_by.name());
+            if c.limited_by == Limit::Angle {
+                continue;
+            }
+            let d = 1e-9;
+            // No trim is feasible below the glide (no flapping
+            // needed) and infeasible otherwise (`climb::excess_of`).
+            let excess = |g: f64| match f.excesses(v, g, None) {
+                Ok((p, s)) => p.max(s),
+                Err(
+                    crate::flight::NoTrim::SteeperThanGlide | crate::flight::NoTrim::SweepThrust,
+                ) => -1.0,
+                Err(_) => f64::INFINITY,
+            };
+            let (below, above) = (excess(c.angle - d), excess(c.angle + d));
+            // Past the largest thrust a trim may find a root on a
+            // later branch of ⟨T⟩(Φ) (at κ = 0.9 the corrected
+            // thrust turns over near Φ = 0.3 and the trims jump to
+            // Φ ≈ 0.96, where it falls: far outside the goal
+            // region's Φ ≤ 0.35), so above the amplitude limit only
+            // the trim below is checked.
+            let above_ok = above > 0.0 || c.limited_by == Limit::Amplitude;
+            assert!(
+                below <= 0.0 && above_ok,
+                "{mode:?} κ={kappa} v={v}: {c:?}, excess {below} to {above}"
+            );
+            assert_eq!(f.classify(v, c.angle, None).limited_by, c.limited_by);
+        }
+        assert!(limits.len() >= 2, "{mode:?} κ={kappa}: only {limits:?}");
+    }
+}
+
+/// Asserts that the climbs of `f` at `speeds` [m/s], cold and along the
+/// grid, are where a limit comes to bind as the angle grows: the trims
+/// 1e-9 rad below hold the limits and those 1e-9 rad above do not (as
+/// in the test above), and that each is above `floor` [rad].
+fn assert_climbs_bind_from_below(f: &Flight, speeds: &[f64], floor: f64) {
+    let excess = |v: f64, g: f64| {
+        let (p, s) = f.excesses(v, g, None).unwrap();
+        p.max(s)
+    };
+    for (&v, warm) in speeds.iter().zip(f.climbs(speeds)) {
+        for c in [f.climb(v).unwrap(), warm.unwrap()] {
+            let (below, above) = (excess(v, c.angle - 1e-9), excess(v, c.angle + 1e-9));
+            assert!(below <= 0.0 && above > 0.0, "{v}: {c:?} {below} {above}");
+            assert!(c.angle > floor, "{v}: {c:?}");
+        }
+    }
+}
+
+#[test]
+fn a_window_of_climbs_above_a_glide_past_a_limit_ends_at_its_top() {
+    // Where a glide is past a limit and flapping brings it back
+    // within, the trims hold the limits in a window of climb angles.
+    // The solve can land on the window's bottom, where the limit binds
+    // as the angle falls: that is not the climb, the window's top is
+    // (found by the sweep). Before, the bat's climbs were the bottom
+    // at 15.70 m/s cold and at 16.05 m/s along a grid from 15.70 m/s.
+    let f = super::super::fixtures::windowed_glide_bat();
+    let speeds = [15.704431785595215, 16.049693321958994, 16.4];
+    assert_climbs_bind_from_below(&f, &speeds, -0.08);
+    for v in speeds {
+        let general = f.climb_general(v).unwrap();
+        assert!(
+            (f.climb(v).unwrap().angle - general.angle).abs() < 1e-9,
+            "{v}: {general:?}"
+        );
+    }
+    // The window's bottom, at 15.70 m/s.
+    let stall = |g: f64| f.excesses(15.704431785595215, g, None).unwrap().1;
+    assert!(stall(-0.0871) > 0.0 && stall(-0.0868) < 0.0);
+    // The diver's power window, whose bottom lies 0.63 rad below the
+    // closed form's glide, where the search on full trims begins: it
+    // was the climb at 82 and 84 m/s, −1.100 and −1.170 rad.
+    let f = super::super::fixtures::power_window_diver();
+    let speeds = [81.99833825804694, 83.8010696546848];
+    assert_climbs_bind_from_below(&f, &speeds, -1.0);
+    let power = |g: f64| f.excesses(speeds[0], g, None).unwrap().0;
+    assert!(power(-1.10045) > 0.0 && power(-1.1) < 0.0);
+}
+
+#[test]
+fn a_clearly_stalled_closed_form_glide_means_no_corrected_climb() {
+    // Where the closed form's glide stalls by more than the margin, the
+    // corrected model's search on full trims finds no climb either (at
+    // the slow end of the speeds, where the shortcut is taken).
+    let mut checked = 0;
+    for (mode, kappa, f) in corrected_pigeons() {
+        for k in 0..30 {
+            let v = 2.0 + 0.2 * k as f64;
+            let stalled = f.glide_angle(v).is_some_and(|g| {
+                f.glide_stall_excess(v, g) > super::super::climb::GLIDE_STALL_MARGIN
+            });
+            if stalled {
+                checked += 1;
+                assert_eq!(f.climb_general(v), None, "{mode:?} κ={kappa} v={v}");
+                assert_eq!(f.climb(v), None, "{mode:?} κ={kappa} v={v}");
+            }
+        }
+    }
+    assert!(checked >= 30, "{checked}");
+}
