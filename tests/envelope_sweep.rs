@@ -11,6 +11,8 @@
 //!   and c_l,max) outside the speed limits;
 //! - each speed limit flies level just inside and not just outside
 //!   (1e-6 relative either side);
+//! - each grid climb is where a limit comes to bind as the climb angle
+//!   grows ([`binds_from_below`]);
 //! - the grid's warm trims and climbs (what `flightPerformance` returns)
 //!   are the cold ones ([`warm_differs`]; in the corrected model only
 //!   where both find one, and those found by one alone are counted);
@@ -39,8 +41,8 @@ mod common;
 use common::Lcg;
 use flapline::corrections::{Corrections, Model};
 use flapline::flight::{
-    predicted_frequency, scan_grid, BestClimb, BirdSpec, Climb, Envelope, Flight, LimitedSpeed,
-    Mode, NoTrim, Stroke, Trim,
+    predicted_frequency, scan_grid, BestClimb, BirdSpec, Climb, Envelope, Flight, Limit,
+    LimitedSpeed, Mode, NoTrim, Stroke, Trim, GAMMA_MAX,
 };
 use flapline::physiology::BirdType;
 
@@ -56,6 +58,11 @@ const GRID: usize = 300;
 /// a 112 g bird that cannot fly level, at c_l = 15.7, in a sweep of 3 000
 /// birds with the limit at 1 rad).
 const CORRECTED_PHI: f64 = 0.75;
+/// The step either side of a climb angle at which the trims are checked
+/// [rad]: the climbs are solved to 1e-11 rad and the trims' amplitudes to
+/// about 1e-13, and the excess over a limit changes by O(1) a radian,
+/// so 1e-9 rad either side is decided (as in `corrected_climb`'s tests).
+const CLIMB_STEP: f64 = 1e-9;
 /// Relative margin of the value checks ([module docs](self)).
 const VALUE_TOL: f64 = 1e-9;
 /// Relative agreement of warm and cold trims' powers and climbs' rates: the
@@ -122,6 +129,28 @@ fn within_limits(f: &Flight, t: &Trim) -> bool {
 /// Whether `f` flies level at v [m/s]: a trim within its limits.
 fn flies_level(f: &Flight, v: f64) -> bool {
     f.trim(v, 0.0).is_ok_and(|t| within_limits(f, &t))
+}
+
+/// Whether the climb `c` at v [m/s] is where a limit comes to bind as the
+/// climb angle grows: the trim CLIMB_STEP below it holds the limits (or
+/// needs no flapping, or the sweep alone gives the thrust) and the trim
+/// CLIMB_STEP above it does not (or fails). Not checked at the largest
+/// angle searched (no trim above is asked for); below, at the steepest
+/// dive searched (where even that needs more than the limits, the climb
+/// is there); above, at the largest flap amplitude (past it a trim can
+/// find a later branch of the thrust: `corrected_climb`'s tests).
+fn binds_from_below(f: &Flight, v: f64, c: &Climb) -> bool {
+    let feasible = |g: f64| match f.trim(v, g) {
+        Ok(t) => within_limits(f, &t),
+        Err(e) => matches!(e, NoTrim::SteeperThanGlide | NoTrim::SweepThrust),
+    };
+    let dive_limit = c.angle <= CLIMB_STEP - GAMMA_MAX;
+    let below = || dive_limit || feasible(c.angle - CLIMB_STEP);
+    match c.limited_by {
+        Limit::Angle => true,
+        Limit::Amplitude => below(),
+        _ => below() && !feasible(c.angle + CLIMB_STEP),
+    }
 }
 
 /// A grid point's cold level trim and climb, each solved afresh.
@@ -215,6 +244,11 @@ fn misses(
             }
         }
         if let Some(c) = &climbs[k] {
+            if !binds_from_below(f, v, c) {
+                out.push(format!(
+                    "climb {c:?} at {v} m/s is not where a limit comes to bind"
+                ));
+            }
             let above = env
                 .best_climb
                 .is_none_or(|best| c.rate > best.rate + VALUE_TOL * (1.0 + best.rate.abs()));

@@ -18,8 +18,9 @@ pub(super) use track::{Extrapolate, Track};
 /// x-derivative, the mean α0 [rad] and its x-derivative.
 type Need = (f64, f64, f64, f64);
 
-/// Flight-path angles searched for the climb rate [rad].
-pub(super) const GAMMA_MAX: f64 = 1.4;
+/// Flight-path angles searched for the climb rate, either way [rad]: the
+/// largest angle a trim accepts (`spec::CLIMB_ANGLE`).
+pub const GAMMA_MAX: f64 = crate::spec::CLIMB_ANGLE.max;
 /// Relative tolerance of the solved climb angles.
 const ANGLE_TOL: f64 = 1e-11;
 /// How far above a window's bottom the search on full trims is bracketed

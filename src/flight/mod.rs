@@ -35,7 +35,7 @@ use std::f64::consts::PI;
 pub use atmosphere::*;
 pub use beat::{Beat, BeatFrame, BeatLoads};
 pub use bird::*;
-pub use climb::{Climb, Limit};
+pub use climb::{Climb, Limit, GAMMA_MAX};
 pub use economy::{Cost, Flyable};
 pub use envelope::{scan_grid, BestClimb, Envelope, LimitedSpeed};
 pub use range::{Range, RangePoint};
