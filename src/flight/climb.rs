@@ -23,11 +23,6 @@ type Need = (f64, f64, f64, f64);
 pub const GAMMA_MAX: f64 = crate::spec::CLIMB_ANGLE.max;
 /// Relative tolerance of the solved climb angles.
 const ANGLE_TOL: f64 = 1e-11;
-/// How far above a window's bottom the search on full trims is bracketed
-/// from, relative to 1 + |γ| [-]: the bottom is solved to 1e-12 and the
-/// limit falls by O(1) a radian there, so 1e-6 is well inside a window
-/// (one narrower is no climb, a change of under 1e-6 rad).
-const WINDOW_STEP: f64 = 1e-6;
 /// The closed form's glide stall excess beyond which the corrected model's
 /// glide is taken to stall as well [-]: the two glides' lifts W·cos γ
 /// differ by under 2 % for glide angles within 0.05 rad of each other (an
@@ -355,15 +350,11 @@ impl Flight {
         // thrust from the last such climb; the search below where both
         // fail (a search that ends at the largest thrust seeds the next).
         // Where the solve lands on a window's bottom, the search on full
-        // trims decides, bracketed from just above the bottom where the
-        // glide is past the limit (the window's top is then the climb).
+        // trims finds the window's top, bracketed from just above it.
         if let Some(at) = at {
             match self.climb_corrected(at, g_t, tethered.limited_by, &mut start.corrected) {
                 Found::Climb(c) => return Some(c),
-                Found::WindowBottom(g) => {
-                    let inside = g + WINDOW_STEP * (1.0 + g.abs());
-                    return self.climb_general_probing(v, Some(at), &[inside]);
-                }
+                Found::WindowBottom(g) => return self.climb_above_window(v, Some(at), g),
                 Found::Nothing => {}
             }
             let c = self.climb_at_fold(at, &mut start.corrected);

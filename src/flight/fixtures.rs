@@ -196,6 +196,27 @@ pub(crate) fn power_window_diver() -> Flight {
         .unwrap()
 }
 
+/// A 1.04 kg passerine at twist ratio 0.72 with a sweep of −0.14 rad, in
+/// free flight with the corrected model in air of 0.710 kg/m³ (from the
+/// randomised sweep of `tests/envelope_sweep.rs`): at 10.85 m/s its trims
+/// stall near the glide and hold c_l,max only from −0.1100 to −0.1063 rad
+/// (by at most 0.07 %).
+pub(crate) fn narrow_window_passerine() -> Flight {
+    use crate::corrections::{Corrections, Model};
+    let s = Stroke {
+        frequency_hz: 4.634309323930199,
+        twist_ratio: 0.719725994517204,
+        mean_twist_gradient: -0.28751031344209693,
+        mean_flap_angle: 0.0,
+        sweep_amplitude: -0.13516655314518786,
+        sweep_phase: 2.0664507021098357,
+    };
+    let bird = (1.042544146873555, 1.1301236379945407, 0.20050629083835256);
+    swept_bird_in(BirdType::Passerine, bird, s, 0.7104123486167471)
+        .with_model(Model::Corrected(Corrections::ALL))
+        .unwrap()
+}
+
 /// Asserts that `f`'s trim at speed v [m/s] and climb angle `angle`
 /// [rad] holds both limits: its power and largest section lift within
 /// `tol` (relative) of the power available and c_l,max; `at` names the

@@ -9,6 +9,12 @@ use crate::flight::trim::NoTrim;
 use crate::flight::Flight;
 use crate::solve;
 
+/// How far above a window's bottom the search on full trims is bracketed
+/// from, relative to 1 + |γ| [-]: the bottom is solved to 1e-12 and the
+/// limit falls by O(1) a radian there, so 1e-6 is well inside a window
+/// (one narrower is no climb, a change of under 1e-6 rad).
+const WINDOW_STEP: f64 = 1e-6;
+
 impl Flight {
     /// The climb in either mode by root finding on full trims, over the
     /// whole bracket from the glide to the largest angle.
@@ -42,15 +48,53 @@ impl Flight {
     ) -> Option<Climb> {
         let g0 = self.glide_angle(v).unwrap_or(-GAMMA_MAX);
         let excess = |g: f64| self.excess(v, g0, g, at);
-        let mut lo = g0 + 1e-12 * (1.0 + g0.abs());
-        let mut f_lo = excess(lo);
-        if f_lo > 0.0 {
-            (lo, f_lo) = probes
+        let lo = g0 + 1e-12 * (1.0 + g0.abs());
+        let f_lo = excess(lo);
+        let start = if f_lo > 0.0 {
+            probes
                 .iter()
                 .filter(|&&g| g.abs() < GAMMA_MAX)
                 .map(|&g| (g, excess(g)))
-                .find(|&(_, f)| f <= 0.0 && f != NO_TRIM_BELOW)?;
+                .find(|&(_, f)| f <= 0.0 && f != NO_TRIM_BELOW)?
+        } else {
+            (lo, f_lo)
+        };
+        self.climb_general_from(v, at, g0, start)
+    }
+
+    /// The climb above the bottom `g_b` [rad] of a window of climbs (where
+    /// a limit binds as the angle falls: `AtSpeed::rises`): the largest
+    /// sustained climb is the window's top, bracketed from WINDOW_STEP
+    /// above the bottom, whether or not the glide holds the limits (below
+    /// the window it can, up to a lower root). Where that angle is not
+    /// within the limits, the search from the glide.
+    pub(in crate::flight) fn climb_above_window(
+        &self,
+        v: f64,
+        at: Option<&AtSpeed>,
+        g_b: f64,
+    ) -> Option<Climb> {
+        let g0 = self.glide_angle(v).unwrap_or(-GAMMA_MAX);
+        let inside = g_b + WINDOW_STEP * (1.0 + g_b.abs());
+        let f = self.excess(v, g0, inside, at);
+        if f <= 0.0 && f != NO_TRIM_BELOW && inside < GAMMA_MAX {
+            self.climb_general_from(v, at, g0, (inside, f))
+        } else {
+            self.climb_general_probing(v, at, &[])
         }
+    }
+
+    /// The climb by the search on full trims from `(lo, f_lo)`, an angle
+    /// [rad] within the limits and its excess, to the largest angle
+    /// searched; g0 the closed form's glide [rad].
+    fn climb_general_from(
+        &self,
+        v: f64,
+        at: Option<&AtSpeed>,
+        g0: f64,
+        (lo, f_lo): (f64, f64),
+    ) -> Option<Climb> {
+        let excess = |g: f64| self.excess(v, g0, g, at);
         // The largest angle searched binds where a trim there is within
         // the limits. Where the sweep alone gives more thrust than even
         // that climb needs there is no trim at any angle up to it, and

@@ -116,6 +116,16 @@ fn a_window_of_climbs_above_a_glide_past_a_limit_ends_at_its_top() {
     assert_climbs_bind_from_below(&f, &speeds, -1.0);
     let power = |g: f64| f.excesses(speeds[0], g, None).unwrap().0;
     assert!(power(-1.10045) > 0.0 && power(-1.1) < 0.0);
+    // A window 3.7 mrad wide above a stalled glide, where the closed
+    // form's glide, from which the search on full trims begins, lies
+    // below the corrected one (no flapping needed there: taken as within
+    // the limits, so the search's bracket did not start in the window,
+    // and it found no climb).
+    let f = super::super::fixtures::narrow_window_passerine();
+    let v = 10.850894555319847;
+    assert_climbs_bind_from_below(&f, &[v], -0.1100);
+    let stall = |g: f64| f.excesses(v, g, None).unwrap().1;
+    assert!(stall(-0.1105) > 0.0 && stall(-0.108) < 0.0);
 }
 
 #[test]
