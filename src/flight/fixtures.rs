@@ -57,8 +57,18 @@ pub(crate) fn swept_corrected_bird(
     bird: (f64, f64, f64),
     stroke: Stroke,
 ) -> Flight {
+    swept_corrected_bird_in(kind, bird, stroke, 1.225)
+}
+
+/// [`swept_bird_in`] with the corrected model.
+pub(crate) fn swept_corrected_bird_in(
+    kind: BirdType,
+    bird: (f64, f64, f64),
+    stroke: Stroke,
+    rho: f64,
+) -> Flight {
     use crate::corrections::{Corrections, Model};
-    swept_bird(kind, bird, stroke)
+    swept_bird_in(kind, bird, stroke, rho)
         .with_model(Model::Corrected(Corrections::ALL))
         .unwrap()
 }
@@ -158,7 +168,6 @@ pub(crate) fn stalled_glide_bat() -> Flight {
 /// and stall again above; at 16.05 m/s the window is −0.0880 to
 /// −0.0610 rad.
 pub(crate) fn windowed_glide_bat() -> Flight {
-    use crate::corrections::{Corrections, Model};
     let s = Stroke {
         frequency_hz: 3.699206148315909,
         twist_ratio: 0.2195040978498703,
@@ -168,9 +177,7 @@ pub(crate) fn windowed_glide_bat() -> Flight {
         sweep_phase: 2.068911878542841,
     };
     let bird = (4.297410567990578, 1.9340601169476885, 0.39338894833636806);
-    swept_bird_in(BirdType::Bat, bird, s, 0.7626089790320734)
-        .with_model(Model::Corrected(Corrections::ALL))
-        .unwrap()
+    swept_corrected_bird_in(BirdType::Bat, bird, s, 0.7626089790320734)
 }
 
 /// A 2.30 kg bird with a sweep of −0.18 rad and a mean flap angle of
@@ -181,7 +188,6 @@ pub(crate) fn windowed_glide_bat() -> Flight {
 /// the power then binds again at −0.7772 rad. Its corrected glide is
 /// 0.63 rad steeper than the closed form's.
 pub(crate) fn power_window_diver() -> Flight {
-    use crate::corrections::{Corrections, Model};
     let s = Stroke {
         frequency_hz: 2.7225810434156443,
         twist_ratio: 0.03584907488485748,
@@ -191,9 +197,7 @@ pub(crate) fn power_window_diver() -> Flight {
         sweep_phase: 5.3707988475376895,
     };
     let bird = (2.304592175284588, 1.9992479600549817, 0.33361389573162453);
-    swept_bird_in(BirdType::Other, bird, s, 1.0365308940503726)
-        .with_model(Model::Corrected(Corrections::ALL))
-        .unwrap()
+    swept_corrected_bird_in(BirdType::Other, bird, s, 1.0365308940503726)
 }
 
 /// A 1.04 kg passerine at twist ratio 0.72 with a sweep of −0.14 rad, in
@@ -202,7 +206,6 @@ pub(crate) fn power_window_diver() -> Flight {
 /// stall near the glide and hold c_l,max only from −0.1100 to −0.1063 rad
 /// (by at most 0.07 %).
 pub(crate) fn narrow_window_passerine() -> Flight {
-    use crate::corrections::{Corrections, Model};
     let s = Stroke {
         frequency_hz: 4.634309323930199,
         twist_ratio: 0.719725994517204,
@@ -212,9 +215,7 @@ pub(crate) fn narrow_window_passerine() -> Flight {
         sweep_phase: 2.0664507021098357,
     };
     let bird = (1.042544146873555, 1.1301236379945407, 0.20050629083835256);
-    swept_bird_in(BirdType::Passerine, bird, s, 0.7104123486167471)
-        .with_model(Model::Corrected(Corrections::ALL))
-        .unwrap()
+    swept_corrected_bird_in(BirdType::Passerine, bird, s, 0.7104123486167471)
 }
 
 /// Asserts that `f`'s trim at speed v [m/s] and climb angle `angle`
