@@ -47,6 +47,12 @@ const STEPS: usize = 16;
 /// Converged when both steps are below this, relative to max(|γ|, 1e-3)
 /// and to Φ [-] (inside the general search's 1e-11 on γ).
 const STEP_TOL: f64 = 1e-12;
+/// The ratio of a solution's Φ to the quasi-steady estimate above which a
+/// full trim checks that it is the trim's Φ [-] (`AtSpeed::on_trims_branch`):
+/// in 2 000 random birds' corrected climbs, 5.4 % lay above 1.5 and 193 of
+/// the 201 off the trim's branch (Φ > 1e-3 rad), the other 8 at Φ = 1.2–1.8
+/// rad, far outside the model.
+const BRANCH_RATIO: f64 = 1.5;
 /// Relative finite-difference step of the first Jacobian [-].
 const FD_STEP: f64 = 1e-6;
 
@@ -370,6 +376,9 @@ impl<'a> AtSpeed<'a> {
                 if !self.has_first_estimate(sol.g) {
                     return Found::Nothing;
                 }
+                if !self.on_trims_branch(sol) {
+                    return Found::Nothing;
+                }
                 match self.rises(limit, sol, &s, &below) {
                     Some(true) => {}
                     Some(false) => return Found::WindowBottom(sol.g),
@@ -393,6 +402,25 @@ impl<'a> AtSpeed<'a> {
             (limit, x, jac) = (other(limit), sol, None);
         }
         Found::Nothing
+    }
+
+    /// Whether the solution's Φ is the trim's at its angle: the trim takes
+    /// the smallest amplitude that gives the thrust, and a solve can end on
+    /// a later rising branch of ⟨T⟩(Φ) (a 14 g bat's cold solve from the
+    /// quasi-steady Φ = 2.30 rad ended at 1.99 rad, where the trim's Φ is
+    /// 0.31 rad). Where Φ is more than BRANCH_RATIO times the quasi-steady
+    /// estimate at that angle, one full trim decides (to 1e-6 relative);
+    /// elsewhere it is taken to be.
+    fn on_trims_branch(&self, sol: Point) -> bool {
+        let f = self.flight;
+        let (lift, thrust) = f.requirements(self.v, sol.g);
+        let quasi_steady = match f.quasi_steady_amplitude(self.omega, f.mean_alpha0(lift), thrust) {
+            Ok(p) | Err(super::NoTrim::Amplitude(p)) => p,
+            Err(_) => 0.0,
+        };
+        sol.phi <= BRANCH_RATIO * quasi_steady
+            || f.trim_using(self.v, sol.g, Some(self))
+                .is_ok_and(|t| (t.flap_amplitude - sol.phi).abs() <= 1e-6 * sol.phi)
     }
 
     /// Whether `limit` rises with γ along the trims at the solution `sol`

@@ -218,6 +218,28 @@ pub(crate) fn narrow_window_passerine() -> Flight {
     swept_corrected_bird_in(BirdType::Passerine, bird, s, 0.7104123486167471)
 }
 
+/// A 14 g bat at twist ratio 0.95 with a sweep of −0.19 rad, in free
+/// flight with the corrected model in air of 1.090 kg/m³ (from the
+/// randomised sweep of `tests/envelope_sweep.rs`): at 12.10 m/s its
+/// thrust ⟨T⟩(Φ) rises again past its fold, and its trims end at about
+/// 0.0011 rad, where they jump from Φ ≈ 1.0 to 2.1 rad.
+pub(crate) fn two_branch_corrected_bat() -> Flight {
+    let s = Stroke {
+        frequency_hz: 11.758986080091,
+        twist_ratio: 0.9463674936030998,
+        mean_twist_gradient: 0.10101915551711793,
+        mean_flap_angle: 0.0,
+        sweep_amplitude: -0.19309746565933544,
+        sweep_phase: 4.2964895251410535,
+    };
+    let bird = (
+        0.014410987182721113,
+        0.22579184269072716,
+        0.00897715861065414,
+    );
+    swept_corrected_bird_in(BirdType::Bat, bird, s, 1.0896767559859322)
+}
+
 /// Asserts that `f`'s trim at speed v [m/s] and climb angle `angle`
 /// [rad] holds both limits: its power and largest section lift within
 /// `tol` (relative) of the power available and c_l,max; `at` names the

@@ -129,6 +129,22 @@ fn a_window_of_climbs_above_a_glide_past_a_limit_ends_at_its_top() {
 }
 
 #[test]
+fn a_climb_solved_on_a_later_branch_of_the_thrust_is_not_taken() {
+    // The bat's cold solve started from the quasi-steady Φ = 2.30 rad and
+    // ended at γ = −0.0934 rad, Φ = 1.99 rad, where stall binds on a later
+    // rising branch of ⟨T⟩(Φ); the trim there takes Φ = 0.31 rad, 62 %
+    // below c_l,max (found by the sweep). The climb is where the trims
+    // end, at about 0.0011 rad, as the search on full trims finds.
+    let f = super::super::fixtures::two_branch_corrected_bat();
+    let v = 12.097290155477884;
+    let c = f.climb(v).unwrap();
+    let general = f.climb_general(v).unwrap();
+    assert!((c.angle - general.angle).abs() < 1e-9, "{c:?} {general:?}");
+    let t = f.trim(v, -0.0934).unwrap();
+    assert!(t.flap_amplitude < 0.32 && t.max_section_lift < 0.4 * f.bird.max_lift_coefficient);
+}
+
+#[test]
 fn a_clearly_stalled_closed_form_glide_means_no_corrected_climb() {
     // Where the closed form's glide stalls by more than the margin, the
     // corrected model's search on full trims finds no climb either (at
