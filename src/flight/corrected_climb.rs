@@ -412,15 +412,23 @@ impl<'a> AtSpeed<'a> {
     /// estimate at that angle, one full trim decides (to 1e-6 relative);
     /// elsewhere it is taken to be.
     fn on_trims_branch(&self, sol: Point) -> bool {
+        sol.phi <= BRANCH_RATIO * self.quasi_steady_amplitude(sol.g)
+            || self
+                .flight
+                .trim_using(self.v, sol.g, Some(self))
+                .is_ok_and(|t| (t.flap_amplitude - sol.phi).abs() <= 1e-6 * sol.phi)
+    }
+
+    /// The quasi-steady amplitude at climb angle γ [rad] (the tethered
+    /// closed form's, on the same wing; past its limit the amplitude it
+    /// asks for; 0 where no flapping is needed) [rad].
+    fn quasi_steady_amplitude(&self, g: f64) -> f64 {
         let f = self.flight;
-        let (lift, thrust) = f.requirements(self.v, sol.g);
-        let quasi_steady = match f.quasi_steady_amplitude(self.omega, f.mean_alpha0(lift), thrust) {
+        let (lift, thrust) = f.requirements(self.v, g);
+        match f.quasi_steady_amplitude(self.omega, f.mean_alpha0(lift), thrust) {
             Ok(p) | Err(super::NoTrim::Amplitude(p)) => p,
             Err(_) => 0.0,
-        };
-        sol.phi <= BRANCH_RATIO * quasi_steady
-            || f.trim_using(self.v, sol.g, Some(self))
-                .is_ok_and(|t| (t.flap_amplitude - sol.phi).abs() <= 1e-6 * sol.phi)
+        }
     }
 
     /// Whether `limit` rises with γ along the trims at the solution `sol`
@@ -468,18 +476,10 @@ impl Flight {
         let (x, first) = match (start.limits.predict(v), start.limit) {
             (Some(x), Some(l)) => (x, l),
             _ => {
-                // The quasi-steady amplitude at γ_t (the tethered closed
-                // form's, on the same wing; 0 where no flapping is needed).
-                let (lift, thrust) = self.requirements(v, g_t);
-                let phi =
-                    match self.quasi_steady_amplitude(at.omega, self.mean_alpha0(lift), thrust) {
-                        Ok(p) | Err(super::NoTrim::Amplitude(p)) => p,
-                        Err(_) => 0.0,
-                    };
                 start.jacobian = None;
                 let x = Point {
                     g: g_t,
-                    phi,
+                    phi: at.quasi_steady_amplitude(g_t),
                     a: f64::NAN,
                 };
                 (x, limit_t)
