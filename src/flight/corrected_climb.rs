@@ -240,35 +240,36 @@ impl<'a> AtSpeed<'a> {
             .then_some(s)
     }
 
-    /// Whether the trim's first estimate of Φ at climb angle γ [rad]
-    /// succeeds: `Flight::quasi_steady_amplitude` in tethered flight; in
-    /// free flight, as `Flight::trim_general` starts, no amplitude limit of
-    /// the quasi-steady estimate and then either a thrust short of the need
-    /// at Φ = 0 (the bracket's start) or a root of the quadratic fit
-    /// (`Flight::fitted_amplitude`). The one cycle at Φ = 0 is looked at
-    /// before the fit's three: either decides, so the order changes only
-    /// the cost.
-    fn has_first_estimate(&self, g: f64) -> bool {
+    /// Where the trim's first estimate of Φ at climb angle γ [rad]
+    /// succeeds, the quasi-steady amplitude there [rad] (0 where the
+    /// quasi-steady estimate has none); None where it fails. It succeeds
+    /// where `Flight::quasi_steady_amplitude` does in tethered flight; in
+    /// free flight, as `Flight::trim_general` starts, where the
+    /// quasi-steady estimate is within its amplitude limit and then either
+    /// the thrust at Φ = 0 is short of the need (the bracket's start) or
+    /// the quadratic fit has a root (`Flight::fitted_amplitude`). The one
+    /// cycle at Φ = 0 is looked at before the fit's three: either decides,
+    /// so the order changes only the cost.
+    fn first_estimate(&self, g: f64) -> Option<f64> {
         let f = self.flight;
         let (lift, thrust) = f.requirements(self.v, g);
         let alpha0 = f.mean_alpha0(lift);
         let quasi_steady = f.quasi_steady_amplitude(self.omega, alpha0, thrust);
-        match f.mode {
+        let succeeds = match f.mode {
             Mode::Tethered => quasi_steady.is_ok(),
             Mode::Free => {
                 if let Err(super::NoTrim::Amplitude(_)) = quasi_steady {
-                    return false;
+                    return None;
                 }
-                let Some(setup) = self.setup.as_ref() else {
-                    return false;
-                };
+                let setup = self.setup.as_ref()?;
                 let (_, m) =
                     f.free_means_at(self.omega, alpha0, lift, 0.0, setup, self.system.as_ref());
                 m.thrust < thrust
                     || f.fitted_amplitude(self.omega, alpha0, thrust, Some(setup))
                         .is_ok()
             }
-        }
+        };
+        succeeds.then(|| quasi_steady.unwrap_or(0.0))
     }
 
     /// Where `limit` binds, by Broyden's method from `x` and the Jacobian
@@ -373,10 +374,10 @@ impl<'a> AtSpeed<'a> {
             // first estimate (else this is a root the trim never reaches,
             // e.g. below the glide, where no flapping is needed).
             if s.limit(other(limit)) <= 0.0 {
-                if !self.has_first_estimate(sol.g) {
+                let Some(quasi_steady) = self.first_estimate(sol.g) else {
                     return Found::Nothing;
-                }
-                if !self.on_trims_branch(sol) {
+                };
+                if !self.on_trims_branch(sol, quasi_steady) {
                     return Found::Nothing;
                 }
                 match self.rises(limit, sol, &s, &below) {
@@ -409,10 +410,10 @@ impl<'a> AtSpeed<'a> {
     /// a later rising branch of ⟨T⟩(Φ) (a 14 g bat's cold solve from the
     /// quasi-steady Φ = 2.30 rad ended at 1.99 rad, where the trim's Φ is
     /// 0.31 rad). Where Φ is more than BRANCH_RATIO times the quasi-steady
-    /// estimate at that angle, one full trim decides (to 1e-6 relative);
-    /// elsewhere it is taken to be.
-    fn on_trims_branch(&self, sol: Point) -> bool {
-        sol.phi <= BRANCH_RATIO * self.quasi_steady_amplitude(sol.g)
+    /// estimate at that angle, `quasi_steady` [rad], one full trim decides
+    /// (to 1e-6 relative); elsewhere it is taken to be.
+    fn on_trims_branch(&self, sol: Point, quasi_steady: f64) -> bool {
+        sol.phi <= BRANCH_RATIO * quasi_steady
             || self
                 .flight
                 .trim_using(self.v, sol.g, Some(self))
