@@ -38,8 +38,7 @@ impl Flight {
     /// (With a sweep, which the tethered closed form does not model, the
     /// free glide's section lift swings with the sweep and can stall where
     /// the tethered glide does not, while a flatter descent's flapping
-    /// relieves it.) The climb is then the window's top. A probe may lie
-    /// below the closed form's glide: the corrected glide can be steeper.
+    /// relieves it.) The climb is then the window's top.
     pub(in crate::flight) fn climb_general_probing(
         &self,
         v: f64,
@@ -53,7 +52,7 @@ impl Flight {
         let start = if f_lo > 0.0 {
             probes
                 .iter()
-                .filter(|&&g| g.abs() < GAMMA_MAX)
+                .filter(|&&g| g > lo && g < GAMMA_MAX)
                 .map(|&g| (g, excess(g)))
                 .find(|&(_, f)| f <= 0.0 && f != NO_TRIM_BELOW)?
         } else {
@@ -80,7 +79,7 @@ impl Flight {
         if f <= 0.0 && f != NO_TRIM_BELOW && inside < GAMMA_MAX {
             self.climb_general_from(v, at, g0, (inside, f))
         } else {
-            self.climb_general_probing(v, at, &[])
+            self.climb_general_at(v, at)
         }
     }
 
