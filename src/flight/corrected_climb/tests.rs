@@ -16,6 +16,22 @@ pub(super) fn corrected_pigeons() -> Vec<(Mode, f64, Flight)> {
     out
 }
 
+/// The step either side of a climb angle at which the full trims are
+/// checked [rad] (why: the first test).
+const STEP: f64 = 1e-9;
+
+/// The larger excess over the limits of `f`'s full trim at speed v [m/s]
+/// and climb angle γ [rad] [-]. No trim is feasible below the glide (no
+/// flapping needed) or where the sweep alone gives the thrust (-1), and
+/// infeasible otherwise (+∞), as in `climb::excess_of`.
+fn excess(f: &Flight, v: f64, g: f64) -> f64 {
+    match f.excesses(v, g, None) {
+        Ok((p, s)) => p.max(s),
+        Err(crate::flight::NoTrim::SteeperThanGlide | crate::flight::NoTrim::SweepThrust) => -1.0,
+        Err(_) => f64::INFINITY,
+    }
+}
+
 #[test]
 fn corrected_climbs_are_where_the_full_trims_reach_a_limit() {
     // Along a grid (each solve from the last one's solution), the climb
@@ -41,17 +57,7 @@ fn corrected_climbs_are_where_the_full_trims_reach_a_limit() {
             if c.limited_by == Limit::Angle {
                 continue;
             }
-            let d = 1e-9;
-            // No trim is feasible below the glide (no flapping
-            // needed) and infeasible otherwise (`climb::excess_of`).
-            let excess = |g: f64| match f.excesses(v, g, None) {
-                Ok((p, s)) => p.max(s),
-                Err(
-                    crate::flight::NoTrim::SteeperThanGlide | crate::flight::NoTrim::SweepThrust,
-                ) => -1.0,
-                Err(_) => f64::INFINITY,
-            };
-            let (below, above) = (excess(c.angle - d), excess(c.angle + d));
+            let (below, above) = (excess(&f, v, c.angle - STEP), excess(&f, v, c.angle + STEP));
             // Past the largest thrust a trim may find a root on a
             // later branch of ⟨T⟩(Φ) (at κ = 0.9 the corrected
             // thrust turns over near Φ = 0.3 and the trims jump to
@@ -71,16 +77,12 @@ fn corrected_climbs_are_where_the_full_trims_reach_a_limit() {
 
 /// Asserts that the climbs of `f` at `speeds` [m/s], cold and along the
 /// grid, are where a limit comes to bind as the angle grows: the trims
-/// 1e-9 rad below hold the limits and those 1e-9 rad above do not (as
-/// in the test above), and that each is above `floor` [rad].
+/// STEP below hold the limits and those STEP above do not (as in the test
+/// above), and that each is above `floor` [rad].
 fn assert_climbs_bind_from_below(f: &Flight, speeds: &[f64], floor: f64) {
-    let excess = |v: f64, g: f64| {
-        let (p, s) = f.excesses(v, g, None).unwrap();
-        p.max(s)
-    };
     for (&v, warm) in speeds.iter().zip(f.climbs(speeds)) {
         for c in [f.climb(v).unwrap(), warm.unwrap()] {
-            let (below, above) = (excess(v, c.angle - 1e-9), excess(v, c.angle + 1e-9));
+            let (below, above) = (excess(f, v, c.angle - STEP), excess(f, v, c.angle + STEP));
             assert!(below <= 0.0 && above > 0.0, "{v}: {c:?} {below} {above}");
             assert!(c.angle > floor, "{v}: {c:?}");
         }
