@@ -143,6 +143,10 @@ impl Flight {
         // scan's climbs (`best_climb::is_peak`), by the peak's index (see
         // the best climb below).
         let mut peak_starts: Vec<(usize, ClimbStart)> = Vec::new();
+        // Each edge of the scan's climbs: the index of its speed with a
+        // climb, the neighbour's without, and the climbs' start after the
+        // first.
+        let mut edges: Vec<(usize, usize, ClimbStart)> = Vec::new();
         // The least level power so far [W] and the run of hopeless speeds
         // (see `HOPELESS`) that ends the scan.
         let (mut least, mut hopeless) = (f64::INFINITY, 0);
@@ -156,6 +160,7 @@ impl Flight {
                 margins.push(NO_LEVEL_TRIM);
                 continue;
             }
+            let before = start;
             let (t, c) = self.level_trim_and_climb(v, &mut start, &mut level);
             let t = t.ok();
             let bound = hopeless_factor * pa.max(least);
@@ -169,6 +174,13 @@ impl Flight {
             scan.push(c.map_or(f64::INFINITY, |c| -c.rate));
             if let Some(k) = scan.len().checked_sub(2).filter(|&k| is_peak(&scan, k)) {
                 peak_starts.push((k, start));
+            }
+            if let Some(k) = scan.len().checked_sub(2) {
+                match (scan[k].is_finite(), c.is_some()) {
+                    (false, true) => edges.push((k + 1, k, start)),
+                    (true, false) => edges.push((k, k + 1, before)),
+                    _ => {}
+                }
             }
             limits.push(c.map(|c| c.limited_by));
             climbs.extend(c.map(|c| (v, c)));
@@ -240,6 +252,13 @@ impl Flight {
                 continue;
             }
             if let Some(c) = search(i).filter(|c| best_climb.is_none_or(|b| c.rate > b.rate)) {
+                best_climb = Some(c);
+            }
+        }
+        // Then toward each edge of the scan's climbs.
+        for (i, out, start) in edges {
+            let c = self.best_climb_toward_edge(speeds[i], scan[i], speeds[out], start);
+            if let Some(c) = c.filter(|c| best_climb.is_none_or(|b| c.rate > b.rate)) {
                 best_climb = Some(c);
             }
         }

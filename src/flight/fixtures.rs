@@ -218,6 +218,29 @@ pub(crate) fn narrow_window_passerine() -> Flight {
     swept_corrected_bird_in(BirdType::Passerine, bird, s, 0.7104123486167471)
 }
 
+/// A 65 g passerine at twist ratio 0.90, in free flight with the
+/// corrected model in air of 1.177 kg/m³ (from the randomised sweep of
+/// `tests/envelope_sweep.rs`): it cannot fly level, and its climbs, all
+/// stall-limited, rise from a least of −0.7548 m/s at 8.1 m/s to the edge
+/// where they end, −0.7428 m/s at 7.626 m/s, and to a smooth peak of
+/// −0.7474 m/s at 8.84 m/s.
+pub(crate) fn edge_climbing_passerine() -> Flight {
+    let s = Stroke {
+        frequency_hz: 8.234442536802524,
+        twist_ratio: 0.8959915513165078,
+        mean_twist_gradient: 0.2830240447492823,
+        mean_flap_angle: 0.0,
+        sweep_amplitude: 0.0,
+        sweep_phase: 2.543259786613034,
+    };
+    let bird = (
+        0.06533364156120852,
+        0.44695217286419936,
+        0.019981249193351917,
+    );
+    swept_corrected_bird_in(BirdType::Passerine, bird, s, 1.1773219357561064)
+}
+
 /// A 14 g bat at twist ratio 0.95 with a sweep of −0.19 rad, in free
 /// flight with the corrected model in air of 1.090 kg/m³ (from the
 /// randomised sweep of `tests/envelope_sweep.rs`): at 12.10 m/s its

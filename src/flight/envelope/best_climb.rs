@@ -1,9 +1,12 @@
 //! The envelope's best climb where it is the crossing of two limits (stall
 //! below, power above): a kink, solved as the crossing of the two limits'
-//! branches rather than closed in on by golden sections.
+//! branches rather than closed in on by golden sections; the scan's other
+//! peaks; and the climbs toward an edge of their speeds, where they can
+//! rise unseen by the scan.
 
-use super::SPEED_TOL;
-use crate::flight::{Climb, Limit};
+use super::{BestClimb, SPEED_TOL};
+use crate::flight::climb::ClimbStart;
+use crate::flight::{Climb, Flight, Limit};
 use crate::solve;
 
 /// The speed of the best climb where it is the crossing of two limits
@@ -91,6 +94,93 @@ pub(super) fn other_peaks(scan: &[f64], k: usize) -> Vec<(usize, f64)> {
     peaks.sort_by(|a, b| a.1.total_cmp(&b.1));
     peaks.truncate(MAX_OTHER_PEAKS);
     peaks
+}
+
+/// Relative step from a scan speed toward an edge of the climbs at which
+/// [`best_toward_edge`] compares the rate [-]: small beside the scan's
+/// 7.1 % (so that the probe lies between the speed and the edge unless
+/// the edge is that close) and large beside the climbs' noise (1e-11 of
+/// the angle: a rate that changes by 0.05 m/s per m/s moves by 4e-5 of a
+/// speed of 8 m/s).
+const EDGE_PROBE: f64 = 1e-4;
+/// Relative tolerance of an edge of the climbs in [`best_toward_edge`]
+/// [-]: loose beside the searches' 1e-10, since about half its steps
+/// fall where there is no climb, each a search on full trims that finds
+/// none; next to the edge the rate changes by about 0.05 m/s per m/s, so
+/// 1e-6 of 8 m/s moves it by 4e-7 m/s.
+const EDGE_TOL: f64 = 1e-6;
+
+/// The best climb between the scan speed `v_in` (negated climb rate
+/// `f_in`) and an edge of the climbs on the way to `v_out` (no climb
+/// there), each step a negated climb rate by `neg_climb` (∞ where there is
+/// none): its speed [m/s] and value, where it is better than `f_in`.
+/// The climbs can rise all the way to an edge, where their trims end at a
+/// fold, and the scan's speeds then miss it (a 65 g passerine's climbs
+/// rise from −0.7548 m/s at 8.1 m/s to −0.7430 at its edge, 7.63 m/s,
+/// while the scan's best is the smooth peak at 8.84 m/s, −0.7474). Where
+/// the rate a step [`EDGE_PROBE`] toward the edge is no higher, None:
+/// an assumption, that the climbs do not turn again between the scan's
+/// speed and the edge. Else the edge by bisection to [`EDGE_TOL`], then
+/// Brent's minimiser between it and the probe, to `tol`; the least of
+/// the edge's, the probe's and the minimiser's.
+pub(super) fn best_toward_edge(
+    v_in: f64,
+    f_in: f64,
+    v_out: f64,
+    mut neg_climb: impl FnMut(f64) -> f64,
+    tol: f64,
+) -> Option<(f64, f64)> {
+    let probe = v_in + EDGE_PROBE * v_in * (v_out - v_in).signum();
+    let f_probe = neg_climb(probe);
+    if f_probe >= f_in {
+        return None;
+    }
+    let (mut inside, mut f_inside, mut outside) = (probe, f_probe, v_out);
+    while (outside - inside).abs() > EDGE_TOL * inside {
+        let mid = 0.5 * (inside + outside);
+        let f_mid = neg_climb(mid);
+        if f_mid.is_finite() {
+            (inside, f_inside) = (mid, f_mid);
+        } else {
+            outside = mid;
+        }
+    }
+    let brent = solve::minimise_with_value(&mut neg_climb, inside, probe, tol);
+    let best = [(inside, f_inside), (probe, f_probe), brent]
+        .into_iter()
+        .fold((v_in, f_in), |m, x| if x.1 < m.1 { x } else { m });
+    (best.1 < f_in).then_some(best)
+}
+
+impl Flight {
+    /// [`best_toward_edge`] from the scan's speed `v_in` (negated climb
+    /// rate `f_in`) toward `v_out`, each step's climb from the last one
+    /// found, the first from `start` (the climbs' start after `v_in`): the
+    /// best climb there, where it is better than `v_in`'s.
+    pub(super) fn best_climb_toward_edge(
+        &self,
+        v_in: f64,
+        f_in: f64,
+        v_out: f64,
+        mut start: ClimbStart,
+    ) -> Option<BestClimb> {
+        let mut found = Vec::new();
+        let neg_climb = |v: f64| {
+            let mut s = start;
+            let c = self.climb_from(v, &mut s);
+            if let Some(c) = c {
+                start = s;
+                found.push((v, c));
+            }
+            c.map_or(f64::INFINITY, |c| -c.rate)
+        };
+        let (v, _) = best_toward_edge(v_in, f_in, v_out, neg_climb, SPEED_TOL)?;
+        let (_, c) = found.iter().rev().find(|(u, _)| *u == v)?;
+        Some(BestClimb {
+            rate: c.rate,
+            speed: v,
+        })
+    }
 }
 
 #[cfg(test)]
@@ -208,6 +298,50 @@ mod tests {
             .fold((f64::MIN, 0.0), |m, x| if x.0 > m.0 { x } else { m });
         assert!(best.rate >= top.0 - 1e-9, "{best:?}: cold {top:?}");
         crate::flight::fixtures::assert_best_climb_holds_its_limits(&f, &best, 1e-9, "bat");
+    }
+
+    #[test]
+    fn the_best_climb_is_searched_toward_the_edges_of_the_climbs() {
+        // The passerine's climbs rise to the edge where they end (7.626
+        // m/s), between the scan's speeds 7.485 (no climb) and 8.016 m/s,
+        // whose climb is below the scan's best at 8.583 m/s; the best
+        // climb had been the smooth peak, −0.7492 m/s at 8.78 m/s. Checked
+        // against cold climbs (`Flight::climb`) every 1 cm/s over 7.5 to
+        // 9.5 m/s: none is better than the best climb by more than the
+        // climbs' 1e-9, and the best climb is within 4·EDGE_TOL of the
+        // edge (no climb that far below it: the bisection's tolerance,
+        // with room for Brent's closing in from the probe).
+        let f = crate::flight::fixtures::edge_climbing_passerine();
+        let best = f.envelope().best_climb.unwrap();
+        let top = (0..=200)
+            .map(|i| 7.5 + 0.01 * i as f64)
+            .filter_map(|v| f.climb(v).map(|c| (c.rate, v)))
+            .fold((f64::MIN, 0.0), |m, x| if x.0 > m.0 { x } else { m });
+        assert!(top.1 < 7.7, "the fixture's climbs: {top:?}");
+        assert!(best.rate >= top.0 - 1e-9, "{best:?}: cold {top:?}");
+        // Warm climbs along speeds falling to it (a cold climb can miss
+        // the last few 1e-5 m/s before the edge: 7.6262 m/s has none).
+        let v = best.speed;
+        let warm = f.climbs(&[7.7, 7.65, v, v * (1.0 - 4.0 * EDGE_TOL)]);
+        assert!(warm[..3].iter().all(Option::is_some), "{best:?}: {warm:?}");
+        assert!(warm[3].is_none(), "{best:?}: {warm:?}");
+    }
+
+    #[test]
+    fn the_search_toward_an_edge_finds_a_least_at_the_edge() {
+        // f = v above the edge at 1, none below: from 1.07 toward 0.93 the
+        // least is the edge, to EDGE_TOL; f = −v falls away from the
+        // edge, so there is nothing to find (the probe is no lower).
+        let inf = f64::INFINITY;
+        let rising = |v: f64| if v >= 1.0 { v } else { inf };
+        let (v, fv) = best_toward_edge(1.07, 1.07, 0.93, rising, SPEED_TOL).unwrap();
+        assert!(v >= 1.0 && v - 1.0 < 2.0 * EDGE_TOL, "{v}");
+        assert_eq!(fv, v);
+        let falling = |v: f64| if v >= 1.0 { -v } else { inf };
+        assert_eq!(
+            best_toward_edge(1.07, -1.07, 0.93, falling, SPEED_TOL),
+            None
+        );
     }
 
     #[test]
