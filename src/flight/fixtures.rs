@@ -241,6 +241,26 @@ pub(crate) fn edge_climbing_passerine() -> Flight {
     swept_corrected_bird_in(BirdType::Passerine, bird, s, 1.1773219357561064)
 }
 
+/// A 3.96 kg bird at twist ratio 0.81 with a sweep of 0.19 rad and a
+/// mean flap angle of −0.07 rad, in free flight with the corrected model
+/// in air of 0.907 kg/m³ (from the randomised sweep of
+/// `tests/envelope_sweep.rs`): it cannot fly level; its stall-limited
+/// climbs peak smoothly at −0.7888 m/s at 20.60 m/s, and give way at
+/// 20.8974 m/s to the largest amplitude, the two limits alternating over
+/// the last 1e-6 of a speed before it.
+pub(crate) fn peak_before_kink_bird() -> Flight {
+    let s = Stroke {
+        frequency_hz: 4.227476168789604,
+        twist_ratio: 0.8078668222412426,
+        mean_twist_gradient: 0.2275468682490836,
+        mean_flap_angle: -0.07093101267337942,
+        sweep_amplitude: 0.1913185074506326,
+        sweep_phase: 4.627210989533499,
+    };
+    let bird = (3.960117657474796, 2.1486077428862527, 0.41062173057564716);
+    swept_corrected_bird_in(BirdType::Other, bird, s, 0.9067017443461798)
+}
+
 /// A 14 g bat at twist ratio 0.95 with a sweep of −0.19 rad, in free
 /// flight with the corrected model in air of 1.090 kg/m³ (from the
 /// randomised sweep of `tests/envelope_sweep.rs`): at 12.10 m/s its

@@ -99,6 +99,30 @@ fn models_cross(left: &Side, right: &Side, a: f64, b: f64) -> Option<f64> {
 
 /// Steps of [`minimise_at_crossing`] at most.
 const STEPS: usize = 100;
+/// The step away from the crossing, relative, at which
+/// [`minimise_at_crossing`] checks that each branch falls into it [-]:
+/// far beside a climb's noise (1e-11 of its angle) and near enough that
+/// the branch still binds there.
+const CHECK_STEP: f64 = 1e-6;
+
+/// Some where the branch through `near` (the right one if `right`) falls
+/// toward the crossing: f a step [`CHECK_STEP`] outward is no lower, or
+/// fails (nothing to say). None where it is lower, on either branch: the
+/// branch's two nearest points can lie either side of its smooth minimum
+/// (a climb's peak 0.3 m/s before the kink), so that its line through
+/// them falls while g rises into the crossing.
+fn falls_into(
+    f: &mut impl FnMut(f64) -> Option<(f64, bool)>,
+    near: (f64, f64),
+    right: bool,
+) -> Option<()> {
+    let (x, g) = near;
+    let out = if right { 1.0 } else { -1.0 };
+    match f(x * (1.0 + out * CHECK_STEP)) {
+        Some((h, _)) if h < g => None,
+        _ => Some(()),
+    }
+}
 
 /// The minimum of g(x) = max(g_L(x), g_R(x)) at the crossing of its two
 /// smooth branches: g_L binds to the left of the crossing and falls there,
@@ -118,11 +142,12 @@ const STEPS: usize = 100;
 /// `f(x)` gives g(x) and whether g_R binds (None where it fails); `known`
 /// holds points already evaluated, at least one of each branch. Returns
 /// the evaluated point of least g once the nearest points of the two
-/// branches are within `tol` relative of each other. None where the points
-/// do not describe such a crossing (a point of g_L right of one of g_R, or
-/// a branch sloping the wrong way: the minimum is then on a smooth part of
-/// one branch), where f fails or gives a value not finite, or where the
-/// steps do not converge.
+/// branches are within `tol` relative of each other and each branch falls
+/// into the crossing there (`falls_into`, one more step each). None where
+/// the points do not describe such a crossing (a point of g_L right of one
+/// of g_R, or a branch sloping the wrong way: the minimum is then on a
+/// smooth part of one branch), where f fails or gives a value not finite,
+/// or where the steps do not converge.
 pub fn minimise_at_crossing(
     mut f: impl FnMut(f64) -> Option<(f64, bool)>,
     known: &[Branched],
@@ -152,7 +177,9 @@ pub fn minimise_at_crossing(
         }
         let tol1 = 0.5 * tol * a.abs().max(b.abs());
         if b - a <= 2.0 * tol1 {
-            return Some(best);
+            return falls_into(&mut f, left.near, false)
+                .and_then(|_| falls_into(&mut f, right.near, true))
+                .map(|_| best);
         }
         let mid = 0.5 * (a + b);
         let x = match models_cross(&left, &right, a, b) {
@@ -232,7 +259,8 @@ mod tests {
     #[test]
     fn the_crossing_is_found_in_few_evaluations() {
         // From three grid points 7 % apart (the envelope's scan), the
-        // crossing to 1e-11 relative in at most 12 evaluations, where
+        // crossing to 1e-11 relative in at most 12 evaluations and the two
+        // checks that each branch falls into it (`falls_into`), where
         // Brent's minimiser takes about 40 (golden sections on a kink).
         let xs = crossing();
         for known in [
@@ -252,7 +280,8 @@ mod tests {
             )
             .unwrap();
             assert!((p.x - xs).abs() < 1e-11 * xs, "{} vs {xs}", p.x);
-            assert!(n <= 12, "{n} evaluations");
+            assert!(n <= 12 + 2, "{n} evaluations");
+            let n = n - 2;
             let mut m = 0;
             let brent = crate::solve::minimise(
                 |x| {
@@ -289,6 +318,24 @@ mod tests {
         };
         assert_eq!(minimise_at_crossing(counted, &known, 1e-11), None);
         assert_eq!(calls, 0);
+        // g_L's minimum (0.3 at 13.0) between its two points, whose line
+        // falls (0.66 at 12.4, 0.351 just left of the crossing at x_c =
+        // 14 − √0.6 = 13.2254), g_R rising from the crossing: the search
+        // steps on g_R alone and closes on x_c, and is refused there by
+        // the check that g_L falls into it (as the scan's speed 1.4e-9
+        // below a bird's kink, `peak_before_kink_bird`).
+        let hidden = |x: f64| {
+            let (l, r) = (0.3 + (x - 13.0).powi(2), 0.3 + 2.0 * (x - 13.2));
+            Some((l.max(r), r > l))
+        };
+        let at = |x: f64| {
+            let (value, right) = hidden(x).unwrap();
+            Branched { x, value, right }
+        };
+        let x_c = 14.0 - 0.6f64.sqrt();
+        let known = [at(12.4), at(x_c * (1.0 - 1e-12)), at(14.2)];
+        assert!(!known[1].right && known[2].right);
+        assert_eq!(minimise_at_crossing(hidden, &known, 1e-11), None);
         // Points of the two branches out of order, or of one branch only.
         let p = |x: f64, right: bool| Branched {
             x,

@@ -328,6 +328,30 @@ mod tests {
     }
 
     #[test]
+    fn a_smooth_peak_next_to_a_crossing_of_limits_is_not_taken_for_it() {
+        // The scan's speeds 19.51 and 20.8974 m/s (stall) and 22.38 m/s
+        // (amplitude) looked like a kink between a falling and a rising
+        // limit; the stall-limited climbs peak at 20.60 m/s between the
+        // first two, and the crossing search had reported the kink,
+        // −0.7908 m/s. Checked against cold climbs every 1 cm/s over 19.5
+        // to 22 m/s (none better than the best climb by more than the
+        // climbs' 1e-9), and the best climb is a smooth peak (the climbs
+        // 1e-4 either side no better).
+        let f = crate::flight::fixtures::peak_before_kink_bird();
+        let best = f.envelope().best_climb.unwrap();
+        let top = (0..=250)
+            .map(|i| 19.5 + 0.01 * i as f64)
+            .filter_map(|v| f.climb(v).map(|c| (c.rate, v)))
+            .fold((f64::MIN, 0.0), |m, x| if x.0 > m.0 { x } else { m });
+        assert!(best.rate >= top.0 - 1e-9, "{best:?}: cold {top:?}");
+        for side in [-1e-4, 1e-4] {
+            let c = f.climb(best.speed * (1.0 + side)).unwrap();
+            assert_eq!(c.limited_by, Limit::Stall, "{best:?}");
+            assert!(c.rate <= best.rate + 1e-12, "{best:?}: {c:?}");
+        }
+    }
+
+    #[test]
     fn the_search_toward_an_edge_finds_a_least_at_the_edge() {
         // f = v above the edge at 1, none below: from 1.07 toward 0.93 the
         // least is the edge, to EDGE_TOL; f = −v falls away from the
