@@ -188,6 +188,15 @@ mod tests {
     use super::*;
     use crate::flight::{Flight, Mode};
 
+    /// The best of cold climbs (`Flight::climb`) at `from` + k·`step` for
+    /// k = 0…`n` [m/s]: its rate [m/s] and speed [m/s].
+    fn best_cold_climb(f: &Flight, from: f64, step: f64, n: usize) -> (f64, f64) {
+        (0..=n)
+            .map(|i| from + step * i as f64)
+            .filter_map(|v| f.climb(v).map(|c| (c.rate, v)))
+            .fold((f64::MIN, 0.0), |m, x| if x.0 > m.0 { x } else { m })
+    }
+
     #[test]
     fn best_climb_at_a_crossing_of_limits_is_the_kink() {
         // The paper's bird at 6 Hz: its best climb is where the stall limit
@@ -292,10 +301,7 @@ mod tests {
         // (its trim's c_l and power within 1e-9 of their bounds).
         let f = crate::flight::fixtures::two_peaked_bat();
         let best = f.envelope().best_climb.unwrap();
-        let top = (0..=500)
-            .map(|i| 5.0 + 0.05 * i as f64)
-            .filter_map(|v| f.climb(v).map(|c| (c.rate, v)))
-            .fold((f64::MIN, 0.0), |m, x| if x.0 > m.0 { x } else { m });
+        let top = best_cold_climb(&f, 5.0, 0.05, 500);
         assert!(best.rate >= top.0 - 1e-9, "{best:?}: cold {top:?}");
         crate::flight::fixtures::assert_best_climb_holds_its_limits(&f, &best, 1e-9, "bat");
     }
@@ -313,10 +319,7 @@ mod tests {
         // with room for Brent's closing in from the probe).
         let f = crate::flight::fixtures::edge_climbing_passerine();
         let best = f.envelope().best_climb.unwrap();
-        let top = (0..=200)
-            .map(|i| 7.5 + 0.01 * i as f64)
-            .filter_map(|v| f.climb(v).map(|c| (c.rate, v)))
-            .fold((f64::MIN, 0.0), |m, x| if x.0 > m.0 { x } else { m });
+        let top = best_cold_climb(&f, 7.5, 0.01, 200);
         assert!(top.1 < 7.7, "the fixture's climbs: {top:?}");
         assert!(best.rate >= top.0 - 1e-9, "{best:?}: cold {top:?}");
         // Warm climbs along speeds falling to it (a cold climb can miss
@@ -339,10 +342,7 @@ mod tests {
         // 1e-4 either side no better).
         let f = crate::flight::fixtures::peak_before_kink_bird();
         let best = f.envelope().best_climb.unwrap();
-        let top = (0..=250)
-            .map(|i| 19.5 + 0.01 * i as f64)
-            .filter_map(|v| f.climb(v).map(|c| (c.rate, v)))
-            .fold((f64::MIN, 0.0), |m, x| if x.0 > m.0 { x } else { m });
+        let top = best_cold_climb(&f, 19.5, 0.01, 250);
         assert!(best.rate >= top.0 - 1e-9, "{best:?}: cold {top:?}");
         for side in [-1e-4, 1e-4] {
             let c = f.climb(best.speed * (1.0 + side)).unwrap();
