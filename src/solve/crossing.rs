@@ -105,9 +105,9 @@ const STEPS: usize = 100;
 /// the branch still binds there.
 const CHECK_STEP: f64 = 1e-6;
 
-/// Some where the branch through `near` (the right one if `right`) falls
+/// Whether the branch through `near` (the right one if `right`) falls
 /// toward the crossing: f a step [`CHECK_STEP`] outward is no lower, or
-/// fails (nothing to say). None where it is lower, on either branch: the
+/// fails (nothing to say). Not where it is lower, on either branch: the
 /// branch's two nearest points can lie either side of its smooth minimum
 /// (a climb's peak 0.3 m/s before the kink), so that its line through
 /// them falls while g rises into the crossing.
@@ -115,13 +115,10 @@ fn falls_into(
     f: &mut impl FnMut(f64) -> Option<(f64, bool)>,
     near: (f64, f64),
     right: bool,
-) -> Option<()> {
+) -> bool {
     let (x, g) = near;
     let out = if right { 1.0 } else { -1.0 };
-    match f(x * (1.0 + out * CHECK_STEP)) {
-        Some((h, _)) if h < g => None,
-        _ => Some(()),
-    }
+    !matches!(f(x * (1.0 + out * CHECK_STEP)), Some((h, _)) if h < g)
 }
 
 /// The minimum of g(x) = max(g_L(x), g_R(x)) at the crossing of its two
@@ -177,9 +174,9 @@ pub fn minimise_at_crossing(
         }
         let tol1 = 0.5 * tol * a.abs().max(b.abs());
         if b - a <= 2.0 * tol1 {
-            return falls_into(&mut f, left.near, false)
-                .and_then(|_| falls_into(&mut f, right.near, true))
-                .map(|_| best);
+            let falls =
+                falls_into(&mut f, left.near, false) && falls_into(&mut f, right.near, true);
+            return falls.then_some(best);
         }
         let mid = 0.5 * (a + b);
         let x = match models_cross(&left, &right, a, b) {

@@ -116,7 +116,7 @@ const EDGE_TOL: f64 = 1e-6;
 /// none): its speed [m/s] and value, where it is better than `f_in`.
 /// The climbs can rise all the way to an edge, where their trims end at a
 /// fold, and the scan's speeds then miss it (a 65 g passerine's climbs
-/// rise from −0.7548 m/s at 8.1 m/s to −0.7430 at its edge, 7.63 m/s,
+/// rise from −0.7548 m/s at 8.1 m/s to −0.7428 at their edge, 7.626 m/s,
 /// while the scan's best is the smooth peak at 8.84 m/s, −0.7474). Where
 /// the rate a step [`EDGE_PROBE`] toward the edge is no higher, None:
 /// an assumption, that the climbs do not turn again between the scan's
