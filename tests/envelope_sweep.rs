@@ -20,7 +20,9 @@
 //!   least-power speed's and no grid power per speed below the
 //!   longest-range speed's (1e-9 relative: the envelope solves its speeds
 //!   to 1e-8 or better, which fixes these values to about 1e-16, so a grid
-//!   point 1e-9 better is a real miss).
+//!   point 1e-9 better is a real miss), where the least-power and
+//!   longest-range speeds each have a cold trim: one without is a miss of
+//!   its own.
 //!
 //! Not counted as misses (README, "The envelope against brute force"):
 //! - a grid point in a window of trims, level flight or climbs that is
@@ -182,6 +184,24 @@ fn in_sliver(speeds: &[f64], has: &[bool], k: usize) -> bool {
     first > 0 && last + 1 < has.len() && speeds[last + 1] / speeds[first - 1] < scan_step()
 }
 
+/// Whether a grid trim's power p [W] at v [m/s] is below the envelope's
+/// (`speed`, with `best` its cold trim's speed and power) by `cost` (the
+/// power, or the power per speed): always where the envelope has no such
+/// speed, never where its speed has no cold trim (a miss of its own).
+fn is_below(
+    speed: Option<f64>,
+    best: Option<(f64, f64)>,
+    cost: fn(f64, f64) -> f64,
+    v: f64,
+    p: f64,
+) -> bool {
+    match (speed, best) {
+        (_, Some((u, e))) => cost(v, p) < cost(u, e) * (1.0 - VALUE_TOL),
+        (None, None) => true,
+        (Some(_), None) => false,
+    }
+}
+
 /// The misses of `env` on `f` against the grid `speeds` and its cold
 /// trims and climbs `cold` (empty if none), skipping trims above `max_phi`
 /// [rad] and windows narrower than the scan's step ([`in_sliver`]); and
@@ -197,6 +217,20 @@ fn misses(
     let limits = env.min_speed.zip(env.max_speed);
     let at = |v: Option<f64>| v.and_then(|v| f.trim(v, 0.0).ok().map(|t| (v, t.power_required)));
     let (least, longest) = (at(env.min_power_speed), at(env.max_range_speed));
+    // A least-power or longest-range speed with no cold trim is one miss
+    // (its own trims, warm along the envelope's search, can reach an
+    // island the cold ones do not); the grid's powers then have nothing
+    // to be compared with, and are not each counted again.
+    for (name, speed, value) in [
+        ("least-power", env.min_power_speed, least),
+        ("longest-range", env.max_range_speed, longest),
+    ] {
+        if let (Some(v), None) = (speed, value) {
+            out.push(format!("the {name} speed {v} m/s has no cold trim"));
+        }
+    }
+    let lower = |v, p| is_below(env.min_power_speed, least, |_, p| p, v, p);
+    let cheaper = |v, p| is_below(env.max_range_speed, longest, |v, p| p / v, v, p);
     let small = |t: &Trim| t.flap_amplitude.abs() <= max_phi;
     let trims: Vec<Option<&Trim>> = cold
         .iter()
@@ -232,12 +266,10 @@ fn misses(
             if level[k] && !inside && !sliver(&level, k) {
                 out.push(format!("flies level at {v} m/s, limits {limits:?}"));
             }
-            let lower = least.is_none_or(|(_, e)| p < e * (1.0 - VALUE_TOL));
-            if lower && !sliver(&trimmed, k) {
+            if lower(v, p) && !sliver(&trimmed, k) {
                 out.push(format!("level power {p} W at {v} m/s, least {least:?}"));
             }
-            let cheaper = longest.is_none_or(|(u, e)| p / v < e / u * (1.0 - VALUE_TOL));
-            if cheaper && !sliver(&trimmed, k) {
+            if cheaper(v, p) && !sliver(&trimmed, k) {
                 out.push(format!(
                     "power per speed at {v} m/s, longest range {longest:?}"
                 ));
