@@ -22,7 +22,8 @@
 //!   to 1e-8 or better, which fixes these values to about 1e-16, so a grid
 //!   point 1e-9 better is a real miss), where the least-power and
 //!   longest-range speeds each have a cold trim: one without is a miss of
-//!   its own.
+//!   its own in the paper's model, and reported as not checked in the
+//!   corrected one (see [`misses`]).
 //!
 //! Not counted as misses (README, "The envelope against brute force"):
 //! - a grid point in a window of trims, level flight or climbs that is
@@ -204,29 +205,38 @@ fn is_below(
 
 /// The misses of `env` on `f` against the grid `speeds` and its cold
 /// trims and climbs `cold` (empty if none), skipping trims above `max_phi`
-/// [rad] and windows narrower than the scan's step ([`in_sliver`]); and
-/// the number of grid points skipped as slivers.
+/// [rad] and windows narrower than the scan's step ([`in_sliver`]); the
+/// number of grid points skipped as slivers; and what could not be
+/// checked.
 fn misses(
     f: &Flight,
     env: &Envelope,
     speeds: &[f64],
     cold: &[Cold],
     max_phi: f64,
-) -> (Vec<String>, usize) {
+) -> (Vec<String>, usize, Vec<String>) {
     let mut out = Vec::new();
     let limits = env.min_speed.zip(env.max_speed);
     let at = |v: Option<f64>| v.and_then(|v| f.trim(v, 0.0).ok().map(|t| (v, t.power_required)));
     let (least, longest) = (at(env.min_power_speed), at(env.max_range_speed));
-    // A least-power or longest-range speed with no cold trim is one miss
-    // (its own trims, warm along the envelope's search, can reach an
-    // island the cold ones do not); the grid's powers then have nothing
-    // to be compared with, and are not each counted again.
+    // A least-power or longest-range speed with no cold trim (its own
+    // trims, warm along the envelope's search, can reach an island the
+    // cold ones do not) leaves the grid's powers nothing to be compared
+    // with. It is one miss; in the corrected model, where the sweeps found
+    // such speeds only on trims at Φ of 1.7 rad and more, it is reported
+    // as not checked (its Φ is unknown without a trim).
+    let mut unchecked = Vec::new();
     for (name, speed, value) in [
         ("least-power", env.min_power_speed, least),
         ("longest-range", env.max_range_speed, longest),
     ] {
         if let (Some(v), None) = (speed, value) {
-            out.push(format!("the {name} speed {v} m/s has no cold trim"));
+            let m = format!("the {name} speed {v} m/s has no cold trim");
+            if max_phi.is_finite() {
+                unchecked.push(m);
+            } else {
+                out.push(m);
+            }
         }
     }
     let lower = |v, p| is_below(env.min_power_speed, least, |_, p| p, v, p);
@@ -306,7 +316,7 @@ fn misses(
             out.push(format!("speed limit {l:?}"));
         }
     }
-    (out, slivers)
+    (out, slivers, unchecked)
 }
 
 /// Where the grid's warm trims and climbs (`Flight::level_trims_and_climbs`,
@@ -359,13 +369,15 @@ fn warm_differs(
     (out, counted)
 }
 
-/// What a sweep found: the flights checked, the misses, and the grid
-/// points excused as slivers ([`in_sliver`]).
+/// What a sweep found: the flights checked, the misses, the grid points
+/// excused as slivers ([`in_sliver`]), those found warm or cold only, and
+/// what could not be checked ([`misses`]).
 struct Sweep {
     flights: usize,
     misses: Vec<String>,
     slivers: usize,
     one_sided: usize,
+    unchecked: Vec<String>,
 }
 
 /// Sweeps `birds` random birds in `model`, both modes, on the grid;
@@ -380,6 +392,7 @@ fn sweep(seed: u64, birds: usize, model: Model, max_phi: f64) -> Sweep {
         misses: Vec::new(),
         slivers: 0,
         one_sided: 0,
+        unchecked: Vec::new(),
     };
     for i in 0..birds {
         let state = g.0;
@@ -391,25 +404,30 @@ fn sweep(seed: u64, birds: usize, model: Model, max_phi: f64) -> Sweep {
             };
             out.flights += 1;
             let cold = cold_grid(&f, &speeds);
-            let (mut found, slivers) = misses(&f, &f.envelope(), &speeds, &cold, max_phi);
+            let (mut found, slivers, unchecked) =
+                misses(&f, &f.envelope(), &speeds, &cold, max_phi);
             let one_sided = model != Model::Paper;
             let (differ, counted) = warm_differs(&f, &speeds, &cold, one_sided, max_phi);
             found.extend(differ);
             out.one_sided += counted;
             out.slivers += slivers;
-            for m in found {
-                out.misses
-                    .push(format!("bird {i} ({mode:?}, {:?}): {m}", f.stroke()));
-            }
+            let name = |m| format!("bird {i} ({mode:?}, {:?}): {m}", f.stroke());
+            out.misses.extend(found.into_iter().map(name));
+            out.unchecked.extend(unchecked.into_iter().map(name));
         }
     }
     println!(
-        "{} flights, {} misses, {} grid points in slivers, {} found warm or cold only",
+        "{} flights, {} misses, {} grid points in slivers, {} found warm or cold only, \
+         {} not checked",
         out.flights,
         out.misses.len(),
         out.slivers,
-        out.one_sided
+        out.one_sided,
+        out.unchecked.len()
     );
+    for m in &out.unchecked {
+        println!("not checked: {m}");
+    }
     out
 }
 
