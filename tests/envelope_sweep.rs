@@ -25,7 +25,7 @@
 //!   its own in the paper's model, and reported as not checked in the
 //!   corrected one (see [`misses`]).
 //!
-//! Not counted as misses (README, "The envelope against brute force"):
+//! Not counted as misses (`docs/envelope_sweep.md`):
 //! - a grid point in a window of trims, level flight or climbs that is
 //!   certainly narrower than the scan's step ([`in_sliver`]): the scan
 //!   can fall either side of it. The sweeps report how many;
