@@ -33,11 +33,11 @@ pub const DEFAULT_PROFILE_DRAG_COEFFICIENT: f64 = 0.02;
 pub const DEFAULT_PROFILE_DRAG_LIFT_FACTOR: f64 = 0.03;
 /// Default twist ratio κ: 0.5. The paper's reference case is the rigid
 /// wing (κ = 0), but with it most real birds cannot fly level at all: the
-/// flapping α1 stalls the tips (README, "Defaults and
-/// their sources"). Half the flapping
-/// angle-of-attack gradient cancelled by passive twist lets every preset fly
-/// level over a range of speeds (tested), and is of the order Iosilevskii
-/// (2014) finds best. An assumption, not a measurement [-].
+/// flapping α1 stalls the tips (README, "Defaults and their sources").
+/// Half the flapping angle-of-attack gradient cancelled by passive twist
+/// lets every preset fly level over a range of speeds (tested), and is of
+/// the order Iosilevskii (2014) finds best. An assumption, not a
+/// measurement [-].
 pub const DEFAULT_TWIST_RATIO: f64 = 0.5;
 /// Maximum section lift coefficient: 1.6, the upper end of the values
 /// Withers (1981) measured on bird wings (1.0–1.6) [-].
