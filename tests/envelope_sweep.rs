@@ -4,7 +4,8 @@
 //! `Flight::climb`, each solved afresh) on a fine log grid of speeds over
 //! the envelope's whole scan, 0.3 to 200 m/s. The grid is independent of
 //! the envelope's own scan (96 speeds, 7.1 % apart) and of its
-//! warm-started searches.
+//! warm-started searches. The presets are checked the same way, with
+//! nothing excused ([`the_presets_envelopes_miss_nothing`]).
 //!
 //! Checked, for each flight:
 //! - no speed of the grid flies level (a trim within the power available
@@ -465,6 +466,46 @@ fn the_corrected_envelope_misses_nothing_below_three_quarters_of_a_radian() {
     let phi =
         std::env::var("FLAPLINE_SWEEP_PHI").map_or(CORRECTED_PHI, |s| s.parse().expect("an angle"));
     assert_misses_nothing(72, birds, model, phi);
+}
+
+#[test]
+fn the_presets_envelopes_miss_nothing() {
+    // The same checks on the birds people fly: every preset with the API's
+    // defaults (its measured or predicted frequency, sea-level air), both
+    // modes and models, over twist ratios from -0.5 to 0.95.
+    let speeds = grid(GRID);
+    for p in flapline::presets::PRESETS {
+        for mode in [Mode::Tethered, Mode::Free] {
+            for kappa in [-0.5, 0.0, 0.5, 0.8, 0.95] {
+                let (spec, frequency_hz) = common::preset_spec(p.id, None);
+                let stroke = Stroke {
+                    frequency_hz,
+                    twist_ratio: kappa,
+                    ..Default::default()
+                };
+                let paper = common::fly(spec, stroke, flapline::flight::RHO_SEA_LEVEL, mode);
+                let corrected = paper
+                    .with_model(Model::Corrected(Corrections::ALL))
+                    .unwrap();
+                for (f, max_phi) in [(paper, f64::INFINITY), (corrected, CORRECTED_PHI)] {
+                    let cold = cold_grid(&f, &speeds);
+                    let (found, slivers, unchecked) =
+                        misses(&f, &f.envelope(), &speeds, &cold, max_phi);
+                    let model = if max_phi.is_finite() {
+                        "corrected"
+                    } else {
+                        "paper"
+                    };
+                    let at = format!("{} {mode:?} {model}, κ = {kappa}", p.id);
+                    // No sliver excused either: a preset's windows are wide.
+                    assert!(
+                        found.is_empty() && unchecked.is_empty() && slivers == 0,
+                        "{at}: {found:?} {unchecked:?}, {slivers} in slivers"
+                    );
+                }
+            }
+        }
+    }
 }
 
 #[test]
