@@ -472,7 +472,9 @@ fn the_corrected_envelope_misses_nothing_below_three_quarters_of_a_radian() {
 fn the_presets_envelopes_miss_nothing() {
     // The same checks on the birds people fly: every preset with the API's
     // defaults (its measured or predicted frequency, sea-level air), both
-    // modes and models, over twist ratios from -0.5 to 0.95.
+    // modes and models, over twist ratios from -0.5 to 0.95. Nothing is
+    // excused: no limit on Φ in either model (so a least-power or
+    // longest-range speed with no cold trim is a miss), and no sliver.
     let speeds = grid(GRID);
     for p in flapline::presets::PRESETS {
         for mode in [Mode::Tethered, Mode::Free] {
@@ -487,20 +489,15 @@ fn the_presets_envelopes_miss_nothing() {
                 let corrected = paper
                     .with_model(Model::Corrected(Corrections::ALL))
                     .unwrap();
-                for (f, max_phi) in [(paper, f64::INFINITY), (corrected, CORRECTED_PHI)] {
+                for (f, model) in [(paper, "paper"), (corrected, "corrected")] {
                     let cold = cold_grid(&f, &speeds);
                     let (found, slivers, unchecked) =
-                        misses(&f, &f.envelope(), &speeds, &cold, max_phi);
-                    let model = if max_phi.is_finite() {
-                        "corrected"
-                    } else {
-                        "paper"
-                    };
-                    let at = format!("{} {mode:?} {model}, κ = {kappa}", p.id);
-                    // No sliver excused either: a preset's windows are wide.
+                        misses(&f, &f.envelope(), &speeds, &cold, f64::INFINITY);
                     assert!(
                         found.is_empty() && unchecked.is_empty() && slivers == 0,
-                        "{at}: {found:?} {unchecked:?}, {slivers} in slivers"
+                        "{} {mode:?} {model}, κ = {kappa}: {found:?} {unchecked:?}, \
+                         {slivers} in slivers",
+                        p.id
                     );
                 }
             }
