@@ -283,6 +283,31 @@ pub(crate) fn two_branch_corrected_bat() -> Flight {
     swept_corrected_bird_in(BirdType::Bat, bird, s, 1.0896767559859322)
 }
 
+/// The wood pigeon preset (`presets`) 35 % heavier, 0.668 kg (a fat
+/// load), in air of 0.9 kg/m³ (about 1 km up), flapping at its measured
+/// 5.61 Hz with κ = 0.8, tethered, in the corrected model: at 19.127 m/s
+/// its stall limit binds at γ = 0.013236688 rad, 2.6e-8 rad below the
+/// fold of ⟨T⟩(Φ) (Φ = 1.395 rad), closer than the fold's check of the
+/// full trims (1e-7 rad).
+pub(crate) fn stall_below_fold_pigeon() -> Flight {
+    use crate::corrections::{Corrections, Model};
+    let p = crate::presets::find("wood_pigeon").unwrap();
+    let spec = BirdSpec {
+        bird_type: Some(p.bird_type),
+        ..BirdSpec::new(1.35 * p.mass_kg, p.wing_span_m, p.wing_area_m2)
+    };
+    let stroke = Stroke {
+        frequency_hz: p.measured_frequency_hz.unwrap(),
+        twist_ratio: 0.8,
+        ..Default::default()
+    };
+    let bird = spec.resolve(stroke.frequency_hz).unwrap();
+    Flight::new(bird, stroke, 0.9, Mode::Tethered)
+        .unwrap()
+        .with_model(Model::Corrected(Corrections::ALL))
+        .unwrap()
+}
+
 /// Asserts that `f`'s trim at speed v [m/s] and climb angle `angle`
 /// [rad] holds both limits: its power and largest section lift within
 /// `tol` (relative) of the power available and c_l,max; `at` names the

@@ -79,6 +79,16 @@ impl AtSpeed<'_> {
         Some([thrust(phi)?, (up - down) / (2.0 * h)])
     }
 
+    /// Whether the trim at the point `p` (its root angle the start) is
+    /// within the power available and c_l,max.
+    fn holds_limits(&self, p: &Point) -> bool {
+        if p.a.is_finite() {
+            self.guess.set(p.a);
+        }
+        self.state(p.g, p.phi)
+            .is_some_and(|s| s.power <= 0.0 && s.stall <= 0.0)
+    }
+
     /// Whether ⟨T⟩ at climb angle γ is largest over Φ at `phi` [rad]: it
     /// falls FOLD_CURVE·Φ either side.
     pub(super) fn is_top(&self, g: f64, phi: f64) -> bool {
@@ -186,11 +196,15 @@ impl Flight {
     }
 
     /// Whether the fold `p` at the speed of `at` is where the full trims
-    /// end (within the limits below it, none above it).
+    /// end within the limits: they hold at the fold itself (its state,
+    /// [`AtSpeed::holds_limits`]) and at the full trim just below it, and
+    /// there is none above it. The first catches a stall or power limit
+    /// that comes to bind closer below the fold than the trims' check
+    /// (FOLD_CHECK): the climb is then that limit's, not the fold's.
     fn is_trims_fold(&self, at: &AtSpeed, p: &Point) -> bool {
         let d = FOLD_CHECK * (1.0 + p.g.abs());
         let trim = |g: f64| self.trim_from_top(at.v, g, Some(at), p.phi);
-        self.trims_end(trim, p.g - d, p.g + d)
+        at.holds_limits(p) && self.trims_end(trim, p.g - d, p.g + d)
     }
 
     /// The trim at speed v [m/s] and climb angle γ [rad] next to a fold

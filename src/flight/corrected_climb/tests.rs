@@ -1,6 +1,6 @@
 //! Tests of the corrected climbs against the search on full trims.
 
-use super::super::fixtures::corrected_pigeon;
+use super::super::fixtures::{corrected_pigeon, stall_below_fold_pigeon};
 use super::*;
 
 /// The pigeon in the corrected model, in both modes and at twist
@@ -166,4 +166,28 @@ fn a_clearly_stalled_closed_form_glide_means_no_corrected_climb() {
         }
     }
     assert!(checked >= 30, "{checked}");
+}
+
+#[test]
+fn a_stall_limit_just_below_the_fold_is_the_climb() {
+    // `stall_below_fold_pigeon` at 19.127 m/s: the climb is where its
+    // stall limit binds, 2.6e-8 rad below the fold of the thrust. The cold
+    // climb took the fold (0.2531727 m/s, c_l 4.5e-4 above c_l,max there),
+    // as the fold's check of the full trims, 1e-7 rad either side, passed;
+    // the climbs along a grid found the stall's 0.2531722 m/s. The fold is
+    // now checked at itself too. As in the first test, the limit must
+    // come to bind at the climb: the full trim STEP below within the
+    // limits, the one STEP above not.
+    let f = stall_below_fold_pigeon();
+    let v = 19.12711126929505;
+    let speeds: Vec<f64> = (0..=4).map(|k| v - 0.1 * (4 - k) as f64).collect();
+    let along = f.climbs(&speeds)[4];
+    for c in [f.climb(v), along] {
+        let Some(c) = c else {
+            panic!("no climb at {v} m/s");
+        };
+        assert_eq!(c.limited_by, Limit::Stall, "{c:?}");
+        let (below, above) = (excess(&f, v, c.angle - STEP), excess(&f, v, c.angle + STEP));
+        assert!(below <= 0.0 && above > 0.0, "{c:?}: {below:e}, {above:e}");
+    }
 }
