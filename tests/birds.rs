@@ -52,55 +52,64 @@ fn every_presets_power_curve_is_its_trims_and_climbs_solved_afresh() {
     // `flightPerformance` (and the page) draw the curves from trims and
     // climbs along the grid, each started from the speeds before it
     // (`Flight::level_trims_and_climbs`). On every preset, in both models
-    // and modes, over twist ratios from -0.5 to 0.95, each must be the
-    // trim and climb solved afresh (`Flight::trim`, `Flight::climb`):
-    // found at the same speeds, the climb rates within 1e-9 m/s (the
-    // climbs' angles are solved to 1e-11 rad, and the grids reach about
-    // 100 m/s) and the level powers within 1e-10 relative (the trims'
-    // amplitudes and root angles are iterated to 1e-13; 2026-12-17 the
-    // largest differences were 3.2e-11 m/s and 3.4e-13). 200 speeds over
-    // the automatic range, as the API's default grid. The random birds of
-    // `tests/envelope_sweep.rs` are held to this only in the paper's
-    // model (the corrected one's islands and folds can part the two).
+    // and modes, over twist ratios from -0.5 to 0.95, at its own mass at
+    // sea level, 35 % heavier (a fat load) in air of 0.9 kg/m³ and 25 %
+    // lighter in air of 0.7, each must be the trim and climb solved
+    // afresh (`Flight::trim`, `Flight::climb`): found at the same speeds,
+    // the climb rates within 1e-9 m/s (the climbs' angles are solved to
+    // 1e-11 rad, and the grids reach about 100 m/s) and the level powers
+    // within 1e-10 relative (the trims' amplitudes and root angles are
+    // iterated to 1e-13; on 2026-12-17, over these presets at three masses
+    // and three densities, 216 000 speeds, the largest differences were
+    // 1.3e-11 m/s and 3.7e-13, after the fix of
+    // `a_stall_limit_just_below_the_fold_is_the_climb`, which that run
+    // found). 100 speeds over the automatic range (the API's default grid
+    // has 200). The random birds of `tests/envelope_sweep.rs` are held to
+    // this only in the paper's model (the corrected one's islands and
+    // folds can part the two).
     let corrected = Model::Corrected(Corrections::ALL);
     for p in PRESETS {
         for mode in [Mode::Tethered, Mode::Free] {
             for kappa in [-0.5, 0.0, 0.25, 0.5, 0.7, 0.8, 0.9, 0.95] {
-                let (spec, frequency_hz) = common::preset_spec(p.id, None);
-                let stroke = Stroke {
-                    frequency_hz,
-                    twist_ratio: kappa,
-                    ..Default::default()
-                };
-                let paper = common::fly(spec, stroke, flight::RHO_SEA_LEVEL, mode);
-                for f in [paper.with_model(corrected).unwrap(), paper] {
-                    let (lo, hi) = f.auto_speed_range(&f.envelope());
-                    let speeds: Vec<f64> = (0..200)
-                        .map(|k| lo + (hi - lo) * k as f64 / 199.0)
-                        .collect();
-                    let grid = f.level_trims_and_climbs(&speeds);
-                    for (&v, (trim, climb)) in speeds.iter().zip(&grid) {
-                        let model = if f.model() == Model::Paper {
-                            "paper"
-                        } else {
-                            "corrected"
-                        };
-                        let at = format!("{} {mode:?} {model}, κ = {kappa}, {v} m/s", p.id);
-                        let (cold_trim, cold_climb) = (f.trim(v, 0.0), f.climb(v));
-                        match (trim, &cold_trim) {
-                            (Ok(a), Ok(b)) => assert!(
-                                (a.power_required / b.power_required - 1.0).abs() < 1e-10,
-                                "{at}: {a:?} {b:?}"
-                            ),
-                            (Err(_), Err(_)) => {}
-                            _ => panic!("{at}: {trim:?} against {cold_trim:?}"),
-                        }
-                        match (climb, cold_climb) {
-                            (Some(a), Some(b)) => {
-                                assert!((a.rate - b.rate).abs() < 1e-9, "{at}: {a:?} {b:?}")
+                for (mass, rho) in [(1.0, flight::RHO_SEA_LEVEL), (1.35, 0.9), (0.75, 0.7)] {
+                    let (spec, frequency_hz) = common::preset_spec(p.id, Some(mass * p.mass_kg));
+                    let stroke = Stroke {
+                        frequency_hz,
+                        twist_ratio: kappa,
+                        ..Default::default()
+                    };
+                    let paper = common::fly(spec, stroke, rho, mode);
+                    for f in [paper.with_model(corrected).unwrap(), paper] {
+                        let (lo, hi) = f.auto_speed_range(&f.envelope());
+                        let speeds: Vec<f64> =
+                            (0..100).map(|k| lo + (hi - lo) * k as f64 / 99.0).collect();
+                        let grid = f.level_trims_and_climbs(&speeds);
+                        for (&v, (trim, climb)) in speeds.iter().zip(&grid) {
+                            let model = if f.model() == Model::Paper {
+                                "paper"
+                            } else {
+                                "corrected"
+                            };
+                            let at = format!(
+                                "{} ×{mass} at {rho} kg/m³ {mode:?} {model}, κ = {kappa}, {v} m/s",
+                                p.id
+                            );
+                            let (cold_trim, cold_climb) = (f.trim(v, 0.0), f.climb(v));
+                            match (trim, &cold_trim) {
+                                (Ok(a), Ok(b)) => assert!(
+                                    (a.power_required / b.power_required - 1.0).abs() < 1e-10,
+                                    "{at}: {a:?} {b:?}"
+                                ),
+                                (Err(_), Err(_)) => {}
+                                _ => panic!("{at}: {trim:?} against {cold_trim:?}"),
                             }
-                            (None, None) => {}
-                            _ => panic!("{at}: {climb:?} against {cold_climb:?}"),
+                            match (climb, cold_climb) {
+                                (Some(a), Some(b)) => {
+                                    assert!((a.rate - b.rate).abs() < 1e-9, "{at}: {a:?} {b:?}")
+                                }
+                                (None, None) => {}
+                                _ => panic!("{at}: {climb:?} against {cold_climb:?}"),
+                            }
                         }
                     }
                 }
