@@ -151,6 +151,17 @@ pub fn minimise_on_values(
     f: impl FnMut(f64) -> f64,
     tol: f64,
 ) -> Option<f64> {
+    minimise_on_values_with_value(grid, values, f, tol).map(|(x, _)| x)
+}
+
+/// [`minimise_on_values`] and f at the minimiser it returns (the best
+/// point evaluated, or the grid point kept).
+pub fn minimise_on_values_with_value(
+    grid: &[f64],
+    values: &[f64],
+    f: impl FnMut(f64) -> f64,
+    tol: f64,
+) -> Option<(f64, f64)> {
     let (k, best) = least(values)?;
     if !best.is_finite() {
         return None;
@@ -158,7 +169,11 @@ pub fn minimise_on_values(
     let lo = grid[k.saturating_sub(1)];
     let hi = grid[(k + 1).min(grid.len() - 1)];
     let (x, fx) = minimise_with_value(f, lo, hi, tol);
-    Some(if fx.is_finite() { x } else { grid[k] })
+    Some(if fx.is_finite() {
+        (x, fx)
+    } else {
+        (grid[k], best)
+    })
 }
 
 /// The index and value of the least of `values` (by total order, so that

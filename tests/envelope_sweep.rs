@@ -471,21 +471,31 @@ fn the_corrected_envelope_misses_nothing_below_three_quarters_of_a_radian() {
 #[test]
 fn the_presets_envelopes_miss_nothing() {
     // The same checks on the birds people fly: every preset with the API's
-    // defaults (its measured or predicted frequency, sea-level air), both
-    // modes and models, over twist ratios from -0.5 to 0.95. Nothing is
-    // excused: no limit on Φ in either model (so a least-power or
-    // longest-range speed with no cold trim is a miss), and no sliver.
+    // defaults (its measured or predicted frequency), both modes and
+    // models, over twist ratios from -0.5 to 0.95, at its own mass at sea
+    // level, 20 % heavier in air of 1.1 kg/m³ and 25 % lighter in air of
+    // 0.7. Nothing is excused: no limit on Φ in either model (so a
+    // least-power or longest-range speed with no cold trim is a miss),
+    // and no sliver.
     let speeds = grid(GRID);
+    let conditions = [
+        (1.0, flapline::flight::RHO_SEA_LEVEL),
+        (1.2, 1.1),
+        (0.75, 0.7),
+    ];
     for p in flapline::presets::PRESETS {
         for mode in [Mode::Tethered, Mode::Free] {
-            for kappa in [-0.5, 0.0, 0.5, 0.8, 0.95] {
-                let (spec, frequency_hz) = common::preset_spec(p.id, None);
+            for (kappa, (mass, rho)) in [-0.5, 0.0, 0.5, 0.8, 0.95]
+                .into_iter()
+                .flat_map(|k| conditions.map(|c| (k, c)))
+            {
+                let (spec, frequency_hz) = common::preset_spec(p.id, Some(mass * p.mass_kg));
                 let stroke = Stroke {
                     frequency_hz,
                     twist_ratio: kappa,
                     ..Default::default()
                 };
-                let paper = common::fly(spec, stroke, flapline::flight::RHO_SEA_LEVEL, mode);
+                let paper = common::fly(spec, stroke, rho, mode);
                 let corrected = paper
                     .with_model(Model::Corrected(Corrections::ALL))
                     .unwrap();
@@ -495,8 +505,8 @@ fn the_presets_envelopes_miss_nothing() {
                         misses(&f, &f.envelope(), &speeds, &cold, f64::INFINITY);
                     assert!(
                         found.is_empty() && unchecked.is_empty() && slivers == 0,
-                        "{} {mode:?} {model}, κ = {kappa}: {found:?} {unchecked:?}, \
-                         {slivers} in slivers",
+                        "{} ×{mass} at {rho} kg/m³ {mode:?} {model}, κ = {kappa}: {found:?} \
+                         {unchecked:?}, {slivers} in slivers",
                         p.id
                     );
                 }

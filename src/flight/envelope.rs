@@ -12,7 +12,7 @@ use std::cell::RefCell;
 
 mod best_climb;
 mod limits;
-use best_climb::{best_climb_crossing, is_peak, other_peaks};
+use best_climb::{best_climb_crossing, best_toward_edge, is_peak, other_peaks};
 use limits::NO_LEVEL_TRIM;
 
 /// A speed and the limit that sets it.
@@ -65,6 +65,10 @@ const SCAN_POINTS: usize = 96;
 const HOPELESS: f64 = 4.0;
 /// The run of hopeless speeds that ends the scan ([`HOPELESS`]).
 const HOPELESS_RUN: usize = 3;
+/// How far above the least power found (or power per speed) the scan's
+/// value next to an edge of its trims may lie for the least to be sought
+/// toward that edge [-] (see `Flight::envelope_scanning`).
+const EDGE_REACH: f64 = 0.25;
 /// Relative tolerance of the speed limits (roots of the margins).
 pub(super) const SPEED_TOL: f64 = 1e-10;
 /// Relative tolerance of the minimising speeds of smooth curves (least
@@ -147,6 +151,9 @@ impl Flight {
         // climb, the neighbour's without, and the climbs' start after the
         // first.
         let mut edges: Vec<(usize, usize, ClimbStart)> = Vec::new();
+        // Each edge of the scan's level trims: the index of its speed with
+        // a trim and the neighbour's without.
+        let mut trim_edges: Vec<(usize, usize)> = Vec::new();
         // The least level power so far [W] and the run of hopeless speeds
         // (see `HOPELESS`) that ends the scan.
         let (mut least, mut hopeless) = (f64::INFINITY, 0);
@@ -171,6 +178,13 @@ impl Flight {
             };
             least = least.min(t.map_or(f64::INFINITY, |t| t.power_required));
             powers.push(t.map_or(f64::INFINITY, |t| t.power_required));
+            if let Some(k) = powers.len().checked_sub(2) {
+                match (powers[k].is_finite(), t.is_some()) {
+                    (false, true) => trim_edges.push((k + 1, k)),
+                    (true, false) => trim_edges.push((k, k + 1)),
+                    _ => {}
+                }
+            }
             scan.push(c.map_or(f64::INFINITY, |c| -c.rate));
             if let Some(k) = scan.len().checked_sub(2).filter(|&k| is_peak(&scan, k)) {
                 peak_starts.push((k, start));
@@ -188,14 +202,73 @@ impl Flight {
         }
         let ranges: Vec<f64> = speeds.iter().zip(&powers).map(|(v, p)| p / v).collect();
         let (mut search_p, mut search_r) = (None, None);
-        let min_power_speed =
-            solve::minimise_on_values(&speeds, &powers, |v| power(v, &mut search_p), MINIMISER_TOL);
-        let max_range_speed = solve::minimise_on_values(
+        let mut min_power = solve::minimise_on_values_with_value(
+            &speeds,
+            &powers,
+            |v| power(v, &mut search_p),
+            MINIMISER_TOL,
+        );
+        let mut max_range = solve::minimise_on_values_with_value(
             &speeds,
             &ranges,
             |v| power(v, &mut search_r) / v,
             MINIMISER_TOL,
         );
+        // Then toward each edge of the scan's trims: where the power, or
+        // the power per speed, falls from the scan's speed toward the edge,
+        // its least can lie there, where the trims end (the common
+        // starling preset 20 % heavier in air of 1.1 kg/m³ at κ = −0.5,
+        // whose trims begin at 5.7275 m/s with 2.233 W, below the smooth
+        // minimum's 2.333 W at 9.04 m/s; `fixtures::
+        // edge_least_power_starling`). The edge is found to 1e-6 of the
+        // speed (`best_toward_edge`). One trim a step toward each edge
+        // where neither falls (its probe, shared by the two).
+        for (i, out) in trim_edges {
+            let mut level = None;
+            let mut evaluated: Vec<(f64, f64)> = Vec::new();
+            let mut power_at = |v: f64| match evaluated.iter().find(|(u, _)| *u == v) {
+                Some(&(_, p)) => p,
+                None => {
+                    let p = power(v, &mut level);
+                    evaluated.push((v, p));
+                    p
+                }
+            };
+            let (v_in, v_out) = (speeds[i], speeds[out]);
+            // Not where the minimum found lies between the scan's speed and
+            // the one without a trim: the minimiser searched there (an
+            // assumption, that the power does not turn down again between a
+            // minimum and the edge next to it; the rock pigeon preset's
+            // least power at κ = 0.8 lies 0.36 m/s from where its trims
+            // end, and the search toward the edge would cost 5–10 % of the
+            // corrected envelope there and find it again).
+            // Nor where the scan's value next to the edge is more than
+            // EDGE_REACH above the minimum found (an assumption, that the
+            // power does not fall that much over the last step to an edge:
+            // the starling's falls by 6 %; the search would cost 5 % of the
+            // corrected free `twistStudy`, its 19 envelopes, and find there
+            // no better minimum).
+            let searched = |best: &Option<(f64, f64)>, f_in: f64| {
+                best.is_some_and(|b| {
+                    (b.0 - v_in) * (b.0 - v_out) < 0.0 || f_in > (1.0 + EDGE_REACH) * b.1
+                })
+            };
+            let lower = |found: Option<(f64, f64)>, best: &mut Option<(f64, f64)>| {
+                if let Some(x) = found.filter(|x| best.is_none_or(|b| x.1 < b.1)) {
+                    *best = Some(x);
+                }
+            };
+            let tol = MINIMISER_TOL;
+            if !searched(&min_power, powers[i]) {
+                let p = best_toward_edge(v_in, powers[i], v_out, &mut power_at, tol);
+                lower(p, &mut min_power);
+            }
+            if !searched(&max_range, ranges[i]) {
+                let r = best_toward_edge(v_in, ranges[i], v_out, |v| power_at(v) / v, tol);
+                lower(r, &mut max_range);
+            }
+        }
+        let (min_power_speed, max_range_speed) = (min_power.map(|x| x.0), max_range.map(|x| x.0));
         // The best climb is often where two limits cross (stall below,
         // power above): a kink, which fixes the speed to the search's
         // tolerance, so it is searched to the limits' 1e-10. Where the

@@ -283,29 +283,50 @@ pub(crate) fn two_branch_corrected_bat() -> Flight {
     swept_corrected_bird_in(BirdType::Bat, bird, s, 1.0896767559859322)
 }
 
-/// The wood pigeon preset (`presets`) 35 % heavier, 0.668 kg (a fat
-/// load), in air of 0.9 kg/m³ (about 1 km up), flapping at its measured
-/// 5.61 Hz with κ = 0.8, tethered, in the corrected model: at 19.127 m/s
-/// its stall limit binds at γ = 0.013236688 rad, 2.6e-8 rad below the
-/// fold of ⟨T⟩(Φ) (Φ = 1.395 rad), closer than the fold's check of the
-/// full trims (1e-7 rad).
-pub(crate) fn stall_below_fold_pigeon() -> Flight {
+/// The preset `id` (`presets`) at `mass_factor` times its mass, flapping
+/// at its measured frequency (else Pennycuick's prediction at that mass,
+/// as the API's defaults do) with twist ratio `kappa` [-], in air of
+/// density `rho` [kg/m³], in `mode`, in the corrected model.
+fn corrected_preset(id: &str, mass_factor: f64, rho: f64, kappa: f64, mode: Mode) -> Flight {
     use crate::corrections::{Corrections, Model};
-    let p = crate::presets::find("wood_pigeon").unwrap();
+    let p = crate::presets::find(id).unwrap();
+    let mass = mass_factor * p.mass_kg;
     let spec = BirdSpec {
         bird_type: Some(p.bird_type),
-        ..BirdSpec::new(1.35 * p.mass_kg, p.wing_span_m, p.wing_area_m2)
+        ..BirdSpec::new(mass, p.wing_span_m, p.wing_area_m2)
     };
+    let frequency_hz = p
+        .measured_frequency_hz
+        .unwrap_or_else(|| predicted_frequency(mass, p.wing_span_m, p.wing_area_m2, RHO_SEA_LEVEL));
     let stroke = Stroke {
-        frequency_hz: p.measured_frequency_hz.unwrap(),
-        twist_ratio: 0.8,
+        frequency_hz,
+        twist_ratio: kappa,
         ..Default::default()
     };
-    let bird = spec.resolve(stroke.frequency_hz).unwrap();
-    Flight::new(bird, stroke, 0.9, Mode::Tethered)
+    let bird = spec.resolve(frequency_hz).unwrap();
+    Flight::new(bird, stroke, rho, mode)
         .unwrap()
         .with_model(Model::Corrected(Corrections::ALL))
         .unwrap()
+}
+
+/// The wood pigeon preset 35 % heavier, 0.668 kg (a fat load), in air of
+/// 0.9 kg/m³ (about 1 km up), flapping at its measured 5.61 Hz with
+/// κ = 0.8, tethered, in the corrected model: at 19.127 m/s its stall
+/// limit binds at γ = 0.013236688 rad, 2.6e-8 rad below the fold of
+/// ⟨T⟩(Φ) (Φ = 1.395 rad), closer than the fold's check of the full trims
+/// (1e-7 rad).
+pub(crate) fn stall_below_fold_pigeon() -> Flight {
+    corrected_preset("wood_pigeon", 1.35, 0.9, 0.8, Mode::Tethered)
+}
+
+/// The common starling preset 20 % heavier (106 g) in air of 1.1 kg/m³,
+/// flapping at its measured 10.6 Hz with κ = −0.5, tethered, in the
+/// corrected model: it cannot fly level (its trims stall, c_l up to 11),
+/// and its level power falls from 2.41 W at 6.7 m/s to where its trims
+/// begin, near 5.73 m/s, below its smooth minimum (2.333 W at 9.04 m/s).
+pub(crate) fn edge_least_power_starling() -> Flight {
+    corrected_preset("common_starling", 1.2, 1.1, -0.5, Mode::Tethered)
 }
 
 /// Asserts that `f`'s trim at speed v [m/s] and climb angle `angle`

@@ -1,7 +1,7 @@
 //! The envelope's tests (`super`).
 
 use super::*;
-use crate::flight::fixtures::{pigeon, stroke};
+use crate::flight::fixtures::{edge_least_power_starling, pigeon, stroke};
 use crate::flight::{Bird, Mode, G};
 use std::f64::consts::PI;
 
@@ -241,4 +241,29 @@ fn with_twist_ratio_equals_a_new_flight() {
     assert_eq!(reused.trim(12.0, 0.05).ok(), fresh.trim(12.0, 0.05).ok());
     assert_eq!(reused.climb(10.0), fresh.climb(10.0));
     assert!(base.with_twist_ratio(1.5).is_err());
+}
+
+#[test]
+fn a_least_power_where_the_trims_end_is_found() {
+    // `edge_least_power_starling`: its level power falls toward the speed
+    // where its trims begin, so its least power lies at that edge
+    // (2.2334 W at 5.7275 m/s), not at the smooth minimum the scan sees
+    // (2.333 W at 9.04 m/s), which the envelope reported until it searched
+    // toward the edges of the scan's trims. The envelope's least-power
+    // speed must be that edge: 1e-5 of the speed below it there is no
+    // trim (it is bisected to 1e-6), and its cold trim needs less power
+    // than any cold trim of a grid over the trims' low end (5.6–7 m/s,
+    // 1e-3 m/s apart; the power falls there by about 5 W per m/s, so the
+    // grid's point nearest the edge, up to 1e-3 m/s inside it, needs up to
+    // 5e-3 W more, and the edge's 6e-6 m/s of tolerance costs 3e-5 W).
+    let f = edge_least_power_starling();
+    let v = f.envelope().min_power_speed.unwrap();
+    let p = f.trim(v, 0.0).unwrap().power_required;
+    let grid = (0..=1400)
+        .map(|k| 5.6 + 1e-3 * k as f64)
+        .filter_map(|u| f.trim(u, 0.0).ok().map(|t| (u, t.power_required)))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .unwrap();
+    assert!(p < grid.1, "{v} m/s: {p} W, grid {grid:?}");
+    assert!(f.trim(v * (1.0 - 1e-5), 0.0).is_err(), "{v} m/s");
 }
