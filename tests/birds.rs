@@ -72,13 +72,7 @@ fn every_presets_power_curve_is_its_trims_and_climbs_solved_afresh() {
         for mode in [Mode::Tethered, Mode::Free] {
             for kappa in [-0.5, 0.0, 0.25, 0.5, 0.7, 0.8, 0.9, 0.95] {
                 for (mass, rho) in [(1.0, flight::RHO_SEA_LEVEL), (1.35, 0.9), (0.75, 0.7)] {
-                    let (spec, frequency_hz) = common::preset_spec(p.id, Some(mass * p.mass_kg));
-                    let stroke = Stroke {
-                        frequency_hz,
-                        twist_ratio: kappa,
-                        ..Default::default()
-                    };
-                    let paper = common::fly(spec, stroke, rho, mode);
+                    let paper = common::preset_at(p.id, mass, kappa, rho, mode);
                     for f in [paper.with_model(corrected).unwrap(), paper] {
                         let (lo, hi) = f.auto_speed_range(&f.envelope());
                         let speeds: Vec<f64> =

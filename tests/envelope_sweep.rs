@@ -489,13 +489,7 @@ fn the_presets_envelopes_miss_nothing() {
                 .into_iter()
                 .flat_map(|k| conditions.map(|c| (k, c)))
             {
-                let (spec, frequency_hz) = common::preset_spec(p.id, Some(mass * p.mass_kg));
-                let stroke = Stroke {
-                    frequency_hz,
-                    twist_ratio: kappa,
-                    ..Default::default()
-                };
-                let paper = common::fly(spec, stroke, rho, mode);
+                let paper = common::preset_at(p.id, mass, kappa, rho, mode);
                 let corrected = paper
                     .with_model(Model::Corrected(Corrections::ALL))
                     .unwrap();

@@ -118,6 +118,21 @@ pub fn preset_spec(id: &str, mass_kg: Option<f64>) -> (BirdSpec, f64) {
     (spec, f)
 }
 
+/// The preset `id` at `mass_factor` times its mass (its frequency as in
+/// [`preset_spec`]), flapping with twist ratio `kappa` [-] and the rest of
+/// the wingbeat zero, in air of `density` [kg/m³], in `mode`, in the
+/// paper's model.
+pub fn preset_at(id: &str, mass_factor: f64, kappa: f64, density: f64, mode: Mode) -> Flight {
+    let p = presets::find(id).unwrap_or_else(|| panic!("no preset {id}"));
+    let (spec, frequency_hz) = preset_spec(id, Some(mass_factor * p.mass_kg));
+    let stroke = Stroke {
+        frequency_hz,
+        twist_ratio: kappa,
+        ..Default::default()
+    };
+    fly(spec, stroke, density, mode)
+}
+
 /// `spec` flown with the API's wingbeat and air defaults: frequency
 /// `frequency_hz`, κ = 0.5 (`DEFAULT_TWIST_RATIO`), every mean angle and
 /// the sweep zero, sea-level density.
