@@ -235,20 +235,20 @@ impl Flight {
                 }
             };
             let (v_in, v_out) = (speeds[i], speeds[out]);
-            // Not where the minimum found lies between the scan's speed and
-            // the one without a trim: the minimiser searched there (an
+            // Skipped where the minimum found lies between the scan's speed
+            // and the one without a trim, which the minimiser searched (an
             // assumption, that the power does not turn down again between a
-            // minimum and the edge next to it; the rock pigeon preset's
-            // least power at κ = 0.8 lies 0.36 m/s from where its trims
-            // end, and the search toward the edge would cost 5–10 % of the
-            // corrected envelope there and find it again).
-            // Nor where the scan's value next to the edge is more than
+            // minimum and the edge next to it: the rock pigeon preset's
+            // least power at κ = 0.8 lies 0.32 m/s from where its trims
+            // end, and the search toward the edge cost 5–10 % of the
+            // corrected `flightPerformance` at κ = 0.8 to find it again);
+            // and where the scan's value next to the edge is more than
             // EDGE_REACH above the minimum found (an assumption, that the
             // power does not fall that much over the last step to an edge:
-            // the starling's falls by 6 %; the search would cost 5 % of the
-            // corrected free `twistStudy`, its 19 envelopes, and find there
-            // no better minimum).
-            let searched = |best: &Option<(f64, f64)>, f_in: f64| {
+            // the starling's falls by 6 %; the search cost 5 % of the
+            // corrected free `twistStudy`, its 19 envelopes, and found no
+            // better minimum).
+            let skip = |best: &Option<(f64, f64)>, f_in: f64| {
                 best.is_some_and(|b| {
                     (b.0 - v_in) * (b.0 - v_out) < 0.0 || f_in > (1.0 + EDGE_REACH) * b.1
                 })
@@ -259,11 +259,11 @@ impl Flight {
                 }
             };
             let tol = MINIMISER_TOL;
-            if !searched(&min_power, powers[i]) {
+            if !skip(&min_power, powers[i]) {
                 let p = best_toward_edge(v_in, powers[i], v_out, &mut power_at, tol);
                 lower(p, &mut min_power);
             }
-            if !searched(&max_range, ranges[i]) {
+            if !skip(&max_range, ranges[i]) {
                 let r = best_toward_edge(v_in, ranges[i], v_out, |v| power_at(v) / v, tol);
                 lower(r, &mut max_range);
             }
