@@ -122,7 +122,9 @@ const EDGE_TOL: f64 = 1e-6;
 /// an assumption, that the climbs do not turn again between the scan's
 /// speed and the edge. Else the edge by bisection to [`EDGE_TOL`], then
 /// Brent's minimiser between it and the probe, to `tol`; the least of
-/// the edge's, the probe's and the minimiser's.
+/// the edge's, the probe's and the minimiser's. The envelope uses it for
+/// the level power and the power per speed too, toward the edges of the
+/// scan's trims (`neg_climb` then the power, ∞ where there is no trim).
 pub(super) fn best_toward_edge(
     v_in: f64,
     f_in: f64,
