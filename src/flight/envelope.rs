@@ -178,23 +178,14 @@ impl Flight {
             };
             least = least.min(t.map_or(f64::INFINITY, |t| t.power_required));
             powers.push(t.map_or(f64::INFINITY, |t| t.power_required));
-            if let Some(k) = powers.len().checked_sub(2) {
-                match (powers[k].is_finite(), t.is_some()) {
-                    (false, true) => trim_edges.push((k + 1, k)),
-                    (true, false) => trim_edges.push((k, k + 1)),
-                    _ => {}
-                }
-            }
+            trim_edges.extend(last_edge(&powers));
             scan.push(c.map_or(f64::INFINITY, |c| -c.rate));
             if let Some(k) = scan.len().checked_sub(2).filter(|&k| is_peak(&scan, k)) {
                 peak_starts.push((k, start));
             }
-            if let Some(k) = scan.len().checked_sub(2) {
-                match (scan[k].is_finite(), c.is_some()) {
-                    (false, true) => edges.push((k + 1, k, start)),
-                    (true, false) => edges.push((k, k + 1, before)),
-                    _ => {}
-                }
+            if let Some((i, out)) = last_edge(&scan) {
+                // The climbs' start after speed i: this speed's or the last.
+                edges.push((i, out, if i > out { start } else { before }));
             }
             limits.push(c.map(|c| c.limited_by));
             climbs.extend(c.map(|c| (v, c)));
@@ -214,59 +205,16 @@ impl Flight {
             |v| power(v, &mut search_r) / v,
             MINIMISER_TOL,
         );
-        // Then toward each edge of the scan's trims: where the power, or
-        // the power per speed, falls from the scan's speed toward the edge,
-        // its least can lie there, where the trims end (the common
-        // starling preset 20 % heavier in air of 1.1 kg/m³ at κ = −0.5,
-        // whose trims begin at 5.7275 m/s with 2.233 W, below the smooth
-        // minimum's 2.333 W at 9.04 m/s; `fixtures::
-        // edge_least_power_starling`). The edge is found to 1e-6 of the
-        // speed (`best_toward_edge`). One trim a step toward each edge
-        // where neither falls (its probe, shared by the two).
-        for (i, out) in trim_edges {
-            let mut level = None;
-            let mut evaluated: Vec<(f64, f64)> = Vec::new();
-            let mut power_at = |v: f64| match evaluated.iter().find(|(u, _)| *u == v) {
-                Some(&(_, p)) => p,
-                None => {
-                    let p = power(v, &mut level);
-                    evaluated.push((v, p));
-                    p
-                }
-            };
-            let (v_in, v_out) = (speeds[i], speeds[out]);
-            // Skipped where the minimum found lies between the scan's speed
-            // and the one without a trim, which the minimiser searched (an
-            // assumption, that the power does not turn down again between a
-            // minimum and the edge next to it: the rock pigeon preset's
-            // least power at κ = 0.8 lies 0.32 m/s from where its trims
-            // end, and the search toward the edge cost 5–10 % of the
-            // corrected `flightPerformance` at κ = 0.8 to find it again);
-            // and where the scan's value next to the edge is more than
-            // EDGE_REACH above the minimum found (an assumption, that the
-            // power does not fall that much over the last step to an edge:
-            // the starling's falls by 6 %; the search cost 5 % of the
-            // corrected free `twistStudy`, its 19 envelopes, and found no
-            // better minimum).
-            let skip = |best: &Option<(f64, f64)>, f_in: f64| {
-                best.is_some_and(|b| {
-                    (b.0 - v_in) * (b.0 - v_out) < 0.0 || f_in > (1.0 + EDGE_REACH) * b.1
-                })
-            };
-            let lower = |found: Option<(f64, f64)>, best: &mut Option<(f64, f64)>| {
-                if let Some(x) = found.filter(|x| best.is_none_or(|b| x.1 < b.1)) {
-                    *best = Some(x);
-                }
-            };
-            let tol = MINIMISER_TOL;
-            if !skip(&min_power, powers[i]) {
-                let p = best_toward_edge(v_in, powers[i], v_out, &mut power_at, tol);
-                lower(p, &mut min_power);
-            }
-            if !skip(&max_range, ranges[i]) {
-                let r = best_toward_edge(v_in, ranges[i], v_out, |v| power_at(v) / v, tol);
-                lower(r, &mut max_range);
-            }
+        // Then toward each edge of the scan's trims.
+        for edge in trim_edges {
+            least_toward_edge(
+                &speeds,
+                &powers,
+                edge,
+                power,
+                &mut min_power,
+                &mut max_range,
+            );
         }
         let (min_power_speed, max_range_speed) = (min_power.map(|x| x.0), max_range.map(|x| x.0));
         // The best climb is often where two limits cross (stall below,
@@ -391,6 +339,81 @@ impl Flight {
             max_range_speed,
             best_climb,
         }
+    }
+}
+
+/// The edge between the last two of the scan's `values` (∞ where there is
+/// none), if they are one: the index of the one with a value and of the
+/// one without.
+fn last_edge(values: &[f64]) -> Option<(usize, usize)> {
+    let k = values.len().checked_sub(2)?;
+    match (values[k].is_finite(), values[k + 1].is_finite()) {
+        (false, true) => Some((k + 1, k)),
+        (true, false) => Some((k, k + 1)),
+        _ => None,
+    }
+}
+
+/// The least power and power per speed toward the edge `(i, out)` of the
+/// scan's trims (at `speeds` [m/s], their `powers` [W], ∞ where there is
+/// none; `power` a level trim's power from a start), each taking the
+/// place of `min_power` or `max_range` (speed [m/s], value) where lower.
+/// Where the power, or the power per speed, falls from the scan's speed
+/// toward the edge, its least can lie there, where the trims end (the
+/// common starling preset 20 % heavier in air of 1.1 kg/m³ at κ = −0.5,
+/// whose trims begin at 5.7275 m/s with 2.233 W, below the smooth
+/// minimum's 2.333 W at 9.04 m/s; `fixtures::edge_least_power_starling`).
+/// The edge is found to 1e-6 of the speed (`best_toward_edge`). One trim a
+/// step toward the edge where neither falls (its probe, shared by the
+/// two).
+fn least_toward_edge(
+    speeds: &[f64],
+    powers: &[f64],
+    (i, out): (usize, usize),
+    power: impl Fn(f64, &mut Option<TrimStart>) -> f64,
+    min_power: &mut Option<(f64, f64)>,
+    max_range: &mut Option<(f64, f64)>,
+) {
+    let mut level = None;
+    let mut evaluated: Vec<(f64, f64)> = Vec::new();
+    let mut power_at = |v: f64| match evaluated.iter().find(|(u, _)| *u == v) {
+        Some(&(_, p)) => p,
+        None => {
+            let p = power(v, &mut level);
+            evaluated.push((v, p));
+            p
+        }
+    };
+    let (v_in, v_out) = (speeds[i], speeds[out]);
+    // Skipped where the minimum found lies between the scan's speed
+    // and the one without a trim, which the minimiser searched (an
+    // assumption, that the power does not turn down again between a
+    // minimum and the edge next to it: the rock pigeon preset's
+    // least power at κ = 0.8 lies 0.32 m/s from where its trims
+    // end, and the search toward the edge cost 5–10 % of the
+    // corrected `flightPerformance` at κ = 0.8 to find it again);
+    // and where the scan's value next to the edge is more than
+    // EDGE_REACH above the minimum found (an assumption, that the
+    // power does not fall that much over the last step to an edge:
+    // the starling's falls by 6 %; the search cost 5 % of the
+    // corrected free `twistStudy`, its 19 envelopes, and found no
+    // better minimum).
+    let skip = |best: &Option<(f64, f64)>, f_in: f64| {
+        best.is_some_and(|b| (b.0 - v_in) * (b.0 - v_out) < 0.0 || f_in > (1.0 + EDGE_REACH) * b.1)
+    };
+    let lower = |found: Option<(f64, f64)>, best: &mut Option<(f64, f64)>| {
+        if let Some(x) = found.filter(|x| best.is_none_or(|b| x.1 < b.1)) {
+            *best = Some(x);
+        }
+    };
+    let tol = MINIMISER_TOL;
+    if !skip(min_power, powers[i]) {
+        let p = best_toward_edge(v_in, powers[i], v_out, &mut power_at, tol);
+        lower(p, min_power);
+    }
+    if !skip(max_range, powers[i] / v_in) {
+        let r = best_toward_edge(v_in, powers[i] / v_in, v_out, |v| power_at(v) / v, tol);
+        lower(r, max_range);
     }
 }
 
