@@ -284,8 +284,8 @@ pub(crate) fn two_branch_corrected_bat() -> Flight {
 }
 
 /// The preset `id` (`presets`) at `mass_factor` times its mass, flapping
-/// at its measured frequency (else Pennycuick's prediction at that mass,
-/// as the API's defaults do) with twist ratio `kappa` [-], in air of
+/// at the preset's frequency (`Preset::frequency_hz`; both presets used
+/// here have a measured one) with twist ratio `kappa` [-], in air of
 /// density `rho` [kg/m³], in `mode`, in the corrected model.
 fn corrected_preset(id: &str, mass_factor: f64, rho: f64, kappa: f64, mode: Mode) -> Flight {
     use crate::corrections::{Corrections, Model};
@@ -295,9 +295,7 @@ fn corrected_preset(id: &str, mass_factor: f64, rho: f64, kappa: f64, mode: Mode
         bird_type: Some(p.bird_type),
         ..BirdSpec::new(mass, p.wing_span_m, p.wing_area_m2)
     };
-    let frequency_hz = p
-        .measured_frequency_hz
-        .unwrap_or_else(|| predicted_frequency(mass, p.wing_span_m, p.wing_area_m2, RHO_SEA_LEVEL));
+    let frequency_hz = p.frequency_hz();
     let stroke = Stroke {
         frequency_hz,
         twist_ratio: kappa,
